@@ -36,10 +36,11 @@ void prepare_outputs(const Experiment& e) {
   make_parent(results_path(e));
 }
 
-RunOutcome run_experiment(const Experiment& e, std::ostream& progress_out, bool progress_tty) {
+RunOutcome run_experiment(const Experiment& e, std::ostream& progress_out, bool progress_tty,
+                          const RunOptions& options) {
   validate_experiment(e);
   auto world = build_world(e);
-  prepare_outputs(e);
+  if (options.write_outputs) prepare_outputs(e);
   const controller::RandomWalkParams params = e.walk;
   world->attach_controllers([&params](const hal::RobotDevices& dev, int) {
     return std::make_unique<controller::RandomWalk>(dev, params);
@@ -51,6 +52,7 @@ RunOutcome run_experiment(const Experiment& e, std::ostream& progress_out, bool 
   const auto t0 = std::chrono::steady_clock::now();
   for (std::uint64_t s = 0; s < steps; ++s) {
     world->step();
+    if (options.on_step) options.on_step(*world);
     progress.update(s + 1);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -58,10 +60,12 @@ RunOutcome run_experiment(const Experiment& e, std::ostream& progress_out, bool 
 
   RunOutcome out;
   out.results = results_json(e, *world, wall_s);
-  out.results_file = results_path(e);
-  out.snapshot_file = snapshot_path(e);
-  write_results(out.results_file, out.results);
-  write_png(out.snapshot_file, render_snapshot(*world, {.size_px = 800, .margin_px = 48, .title = e.name}));
+  if (options.write_outputs) {
+    out.results_file = results_path(e);
+    out.snapshot_file = snapshot_path(e);
+    write_results(out.results_file, out.results);
+    write_png(out.snapshot_file, render_snapshot(*world, {.size_px = 800, .margin_px = 48, .title = e.name}));
+  }
   return out;
 }
 
