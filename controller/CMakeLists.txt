@@ -1,6 +1,8 @@
 # controller: robot behaviours written only against hal/. The same sources link
 # into the simulator and into the robot executable.
 add_library(tsswarm_controller
+  src/mark1_controller.cpp
+  src/mark1_message.cpp
   src/random_walk.cpp
 )
 add_library(tsswarm::controller ALIAS tsswarm_controller)

@@ -1,0 +1,50 @@
+#pragma once
+// Every value of the Mark I controller that the thesis leaves open, with its
+// default. The reasons for each default are in docs/controller-mark1.md.
+#include <cstdint>
+
+namespace tsswarm::controller {
+
+struct Mark1Params {
+  int tasks = 3;  // m, 3..7: number of tasks (TAMs) to sequence
+
+  // Motion
+  double speed_cm_s = 8.0;          // forward speed of runners (walk, follow)
+  double turn_speed_cm_s = 4.0;     // wheel speed of an on-the-spot turn
+  double walk_turn_probability = 0.05;  // random walk: chance per step of a turn
+  int walk_max_turn_steps = 10;     // random walk: a turn lasts 1..max steps
+  double avoid_threshold = 0.05;    // proximity vector length that triggers avoidance
+
+  // Runner following the chain (Fig 3.13)
+  double follow_distance_cm = 10.0;  // d-bar: target distance from the reference point
+  double follow_gain = 0.08;         // rad of heading correction per cm of distance error
+
+  // Link (Fig 3.7)
+  double link_spacing_cm = 15.0;           // target spacing between chain members
+  double link_spacing_tolerance_cm = 5.0;  // no distance correction within +-
+  double link_alignment_tolerance_deg = 10.0;  // no alignment correction within +-
+  double link_speed_cm_s = 3.0;            // speed of link corrections
+
+  // Tail (Fig 3.9, 3.10)
+  double tail_join_timeout_s = 25.0;   // no join for this long -> sweep
+  double tail_sweep_speed_cm_s = 2.0;  // sweep motion speed
+  double tail_sweep_move_s = 1.0;      // sweep: move for ...
+  double tail_sweep_pause_s = 3.0;     // ... then pause for ...
+  double t_res_timeout_s = 2.0;        // a runner's T_REQ without T_RES expires
+  double guardian_detect_cm = 30.0;    // a tail that sees a guardian this close closes the branch
+
+  // Guardian
+  double guardian_exit_cm = 25.0;      // drive straight out of the TAM this far
+  double task_entry_cm = 30.0;         // a runner enters a TAM seen this close (camera)
+
+  // Runner around a guardian
+  double revolve_radius_cm = 12.0;     // revolve around the guardian at this distance
+  double g_ntf_s = 3.0;                // send G_NTF for this long while revolving
+
+  // Inhibition
+  double inhibition_leave_probability = 0.3;  // inhibited runner leaves instead of waiting
+  double inhibition_timeout_s = 5.0;          // resume after this long without INH
+  double inhibition_range_cm = 30.0;          // INH heard closer than this inhibits
+};
+
+}  // namespace tsswarm::controller
