@@ -1,0 +1,306 @@
+// Guardian (§3.3 Guardian, Fig 3.5/3.6), link (Fig 3.7) and tail (Fig 3.9/3.10):
+// the chain members and the chain-member side of the G and T protocols.
+#include <algorithm>
+#include <cmath>
+
+#include "mark1_state.hpp"
+
+namespace tsswarm::controller {
+
+using mark1::Heard;
+using mark1::Message;
+using mark1::Sender;
+using mark1::V2;
+
+namespace {
+constexpr double kNtfMemoryS = 20.0;     // one G_NTF per runner and visit
+constexpr double kEchoS = 1.0;           // a guardian echoes an INH this long
+constexpr double kCloseTimeoutS = 10.0;
+constexpr double kDegToRad = mark1::kPi / 180.0;
+}  // namespace
+
+Message Mark1Controller::State::chain_message() const {
+  Message m;
+  m.id = dev.robot_id;
+  m.brn = brn;
+  m.link_no = link_no;
+  m.est = est;
+  m.tail = role == Role::tail;
+  return m;
+}
+
+const Heard* Mark1Controller::State::find_member(std::uint8_t b, std::uint8_t n) const {
+  const Heard* best = nullptr;
+  for (const auto& h : per.heard) {
+    if (h.from != Sender::link && h.from != Sender::tail) continue;
+    if (h.msg.brn != b || h.msg.link_no != n) continue;
+    if (!best || h.range_cm < best->range_cm) best = &h;
+  }
+  return best;
+}
+
+const Heard* Mark1Controller::State::predecessor() const {
+  if (link_no == 1) {  // the guardian that started the branch
+    const Heard* best = nullptr;
+    for (const auto& h : per.heard)
+      if (h.from == Sender::guardian && h.msg.brn == brn && (!best || h.range_cm < best->range_cm)) best = &h;
+    return best;
+  }
+  return find_member(brn, mark1::prev_link_no(link_no));
+}
+
+const Heard* Mark1Controller::State::successor() const {
+  if (const Heard* s = find_member(brn, mark1::next_link_no(link_no))) return s;
+  // The guardian that closed the branch.
+  for (const auto& h : per.heard)
+    if (h.from == Sender::guardian && h.msg.est && h.msg.brn == brn + 1 && h.range_cm < 40.0) return &h;
+  return nullptr;
+}
+
+// The tail's side of the T protocol, for a tail and for a guardian acting as
+// tail. `m` is the message being built; `dir_bearing` where the next tail
+// should stand. Returns true when the role has been handed over.
+bool Mark1Controller::State::tail_protocol(Message& m, double dir_bearing, bool offer) {
+  if (tres_id >= 0) {
+    for (const auto& h : per.heard) {
+      if (h.msg.id != tres_id || !h.msg.tail) continue;
+      if (h.from == Sender::runner || h.from == Sender::tail) return true;  // T_ACK
+    }
+    if (now <= tres_until) {
+      m.req_res = true;  // T_RES for the chosen runner
+      m.id = static_cast<std::uint8_t>(tres_id);
+      return false;
+    }
+    tres_id = -1;  // no T_ACK: the runner left; offer again
+  }
+  if (!offer) return false;
+  for (const auto& h : per.heard) {
+    if (h.from != Sender::runner || !h.msg.req_res || h.msg.tail) continue;
+    tres_id = h.msg.id;  // first come, first served
+    tres_until = now + p.t_res_timeout_s;
+    m.req_res = true;
+    m.id = h.msg.id;
+    return false;
+  }
+  out_dir = m;
+  out_dir->dir_feed = true;
+  dir_emitter = hal::rab_emitter_for_bearing(dir_bearing);
+  return false;
+}
+
+// ---------------------------------------------------------------- guardian
+
+void Mark1Controller::State::guardian_step() {
+  stop();
+  // G_NTF: a runner that performed our task reports its feedback.
+  for (const auto& h : per.heard) {
+    // Addressed by the task colour (the RAB range cannot tell our runners
+    // from another guardian's).
+    if (h.from != Sender::runner || h.msg.req_res || h.msg.tail || h.msg.inh) continue;
+    if (h.msg.colour != colour) continue;
+    bool seen = false;
+    for (auto& [id, t] : ntf_done)
+      if (id == h.msg.id && now - t < kNtfMemoryS) seen = true;
+    if (seen) continue;
+    ntf_done.emplace_back(h.msg.id, now);
+    if (conf) continue;
+    if (h.msg.dir_feed) {
+      conf = true;
+      cnd = std::max(0, h.msg.cnd_cnt - 1);
+    } else {
+      cnd = std::min(mark1::kMaxCnd, h.msg.cnd_cnt + 1);
+    }
+  }
+  std::erase_if(ntf_done, [&](const auto& e) { return now - e.second > kNtfMemoryS; });
+
+  // Inhibition: echo a runner's INH, addressed to it.
+  for (const auto& h : per.heard)
+    if (h.from == Sender::runner && h.msg.inh && h.msg.colour == colour) {
+      echo_id = h.msg.id;
+      echo_until = now + kEchoS;
+    }
+
+  // A tail asks us to close its branch.
+  if (!in_chain) {
+    for (const auto& h : per.heard) {
+      if (h.from != Sender::tail || !h.msg.req_res || h.msg.id != dev.robot_id) continue;
+      in_chain = true;
+      g_est = true;
+      brn = static_cast<std::uint8_t>(std::min<int>(h.msg.brn + 1, mark1::kMaxBrn));
+      if (brn >= p.tasks - 1) {
+        complete = true;
+      } else {
+        g_tail = true;
+        last_join_t = now;
+        tres_id = -1;
+      }
+      break;
+    }
+  }
+
+  Message m;
+  m.id = dev.robot_id;
+  m.gua = true;
+  m.cnd_cnt = static_cast<std::uint8_t>(std::clamp(cnd, 0, mark1::kMaxCnd));
+  m.conf = conf;
+  m.colour = colour;
+  m.chain = in_chain;
+  m.est = g_est;
+  m.brn = brn;
+  m.tail = g_tail;
+  bool addressed = false;
+  if (g_tail) {
+    // A new branch starts on the guardian's right-hand side.
+    if (tail_protocol(m, -mark1::kPi / 2, true)) {
+      g_tail = false;
+      m.tail = false;
+      m.req_res = false;
+      m.id = dev.robot_id;
+      out_dir.reset();
+    }
+    addressed = m.req_res;
+  }
+  if (!addressed && now < echo_until) {
+    m.inh = true;
+    m.id = static_cast<std::uint8_t>(echo_id);
+    if (out_dir) {
+      out_dir->inh = true;
+      out_dir->id = m.id;
+    }
+  }
+  out_all = m;
+}
+
+// ---------------------------------------------------------------- link
+
+void Mark1Controller::State::link_step() {
+  stop();
+  if (!est) {
+    for (const auto& h : per.heard) {
+      const bool same_branch_link = (h.from == Sender::link || h.from == Sender::tail) && h.msg.brn == brn;
+      const bool closer = h.from == Sender::guardian && h.msg.est && h.msg.brn == brn + 1;
+      if ((same_branch_link || closer) && h.msg.est) est = true;
+    }
+  }
+  out_all = chain_message();
+  if (est) return;  // established: frozen in place
+
+  // Geometry from the camera: the two nearest chain members (Fig 3.7).
+  const mark1::Seen* a = nullptr;
+  const mark1::Seen* b = nullptr;
+  for (const auto& r : per.robots) {
+    if (!per.is_chain_colour(r.colour)) continue;
+    if (!a) a = &r;
+    else if (!b) {
+      b = &r;
+      break;
+    }
+  }
+  if (!a) return;
+  const double target = p.link_spacing_cm, tol = p.link_spacing_tolerance_cm;
+  V2 v;
+  // Distance adjustment: along the neighbour farthest from the target spacing.
+  const mark1::Seen* far = a;
+  if (b && std::abs(b->distance_cm - target) > std::abs(a->distance_cm - target)) far = b;
+  const double err = far->distance_cm - target;
+  if (std::abs(err) > tol) v = v + far->pos * ((err > 0 ? 1.0 : -1.0) / std::max(far->distance_cm, 1.0));
+  // Alignment: towards the circular mean of the two bearings.
+  if (b) {
+    const double dev_from_straight = mark1::kPi - std::abs(mark1::wrap_pi(a->angle_rad - b->angle_rad));
+    if (dev_from_straight > p.link_alignment_tolerance_deg * kDegToRad) {
+      const double sx = std::cos(a->angle_rad) + std::cos(b->angle_rad);
+      const double sy = std::sin(a->angle_rad) + std::sin(b->angle_rad);
+      if (std::abs(sx) > 1e-9 || std::abs(sy) > 1e-9) v = v + V2::polar(1.0, std::atan2(sy, sx));
+    }
+  }
+  if (v.norm() > 1e-9) move_vector(v, p.link_speed_cm_s);
+}
+
+// ---------------------------------------------------------------- tail
+
+void Mark1Controller::State::tail_step() {
+  stop();
+  Message m = chain_message();
+
+  // A guardian not yet in the chain: close the branch on it.
+  if (!closing) {
+    for (const auto& h : per.heard)
+      if (h.from == Sender::guardian && !h.msg.chain && h.seen && h.range_cm < p.guardian_detect_cm) {
+        closing = true;
+        closing_guardian = h.msg.id;
+        mode_since = now;
+        tres_id = -1;
+        break;
+      }
+  }
+  if (closing) {
+    for (const auto& h : per.heard)
+      if (h.from == Sender::guardian && h.msg.id == closing_guardian && h.msg.est && h.msg.brn == brn + 1) {
+        role = Role::link;
+        est = true;
+        closing = false;
+        out_all = chain_message();
+        return;
+      }
+    if (now - mode_since > kCloseTimeoutS) {
+      closing = false;
+    } else {
+      m.req_res = true;  // handover request: T_RES addressed to the guardian
+      m.id = static_cast<std::uint8_t>(closing_guardian);
+      out_all = m;
+      return;
+    }
+  }
+
+  // The old tail also steps down when it sees the new one (T protocol rule).
+  if (find_member(brn, mark1::next_link_no(link_no))) {
+    role = Role::link;
+    tres_id = -1;
+    out_all = chain_message();
+    return;
+  }
+
+  // The predecessor: the nearest chain member the camera sees.
+  const mark1::Seen* pred = nullptr;
+  for (const auto& r : per.robots)
+    if (per.is_chain_colour(r.colour)) {
+      pred = &r;
+      break;
+    }
+  double dir = last_dir;  // without a predecessor: where it was
+  bool in_place = true;
+  V2 v;
+  if (pred) {
+    dir = mark1::wrap_pi(pred->angle_rad + mark1::kPi);
+    last_dir = dir;
+    const double err = pred->distance_cm - p.link_spacing_cm;
+    if (std::abs(err) > p.link_spacing_tolerance_cm) {
+      in_place = false;
+      v = pred->pos * ((err > 0 ? 1.0 : -1.0) / std::max(pred->distance_cm, 1.0));
+    }
+  }
+  // Nobody joins: the branch is stuck on a wall; sweep anticlockwise, with
+  // pauses for the links to align.
+  bool moving = false;
+  if (pred && in_place && now - last_join_t > p.tail_join_timeout_s && tres_id < 0) {
+    const double period = p.tail_sweep_move_s + p.tail_sweep_pause_s;
+    const double phase = period > 0 ? std::fmod(now - sweep_phase_t, period) : 0.0;
+    if (phase < p.tail_sweep_move_s) {
+      const V2 u = pred->pos * (-1.0 / std::max(pred->distance_cm, 1.0));  // predecessor -> tail
+      v = mark1::rot90_ccw(u);
+      moving = true;
+    }
+  }
+  if (tail_protocol(m, dir, in_place && !moving)) {
+    role = Role::link;
+    tres_id = -1;
+    out_all = chain_message();
+    out_dir.reset();
+    return;
+  }
+  if (v.norm() > 1e-9) move_vector(v, moving ? p.tail_sweep_speed_cm_s : p.link_speed_cm_s);
+  if (tres_id >= 0) stop();
+  out_all = m;
+}
+
+}  // namespace tsswarm::controller

@@ -1,0 +1,469 @@
+// Runner (thesis §3.3 Runner, Fig 3.11-3.13): random walk, chain following,
+// the runner's side of the G and T protocols, task execution, inhibition.
+#include <algorithm>
+#include <cmath>
+
+#include "mark1_state.hpp"
+#include "tsswarm/protocol/tam_robot.h"
+
+namespace tsswarm::controller {
+
+using mark1::Heard;
+using mark1::Message;
+using mark1::Sender;
+using mark1::V2;
+
+namespace {
+constexpr double kGuardianContactCm = 20.0;  // a G_ADV this close is "reaching the guardian"
+constexpr double kTdirRangeCm = 25.0;        // T_DIR farther than this is not for us
+constexpr double kUnattendedClearCm = 30.0;  // no cyan robot this close to the TAM
+constexpr double kGuardedMemoryS = 5.0;      // a G_ADV with a colour marks it guarded this long
+constexpr double kStuckS = 4.0;
+constexpr double kJamS = 3.0;        // blocked this long while following -> leave
+constexpr double kJamLeaveS = 6.0;
+constexpr double kClearTamCm = 28.0;        // keep this far from a TAM in use
+constexpr int kMaxTries = 5;
+}  // namespace
+
+void Mark1Controller::State::start_exit() {
+  exit_turned_rad = 0;
+  exit_driven_cm = 0;
+  exit_best_score = 1e9;
+  exit_best_rad = 0;
+  exit_aligned = false;
+}
+
+void Mark1Controller::State::set_mode(RunnerMode m) {
+  mode = m;
+  mode_since = now;
+}
+
+Message Mark1Controller::State::runner_message() const {
+  Message m;
+  m.id = dev.robot_id;
+  return m;
+}
+
+void Mark1Controller::State::runner_step() {
+  switch (mode) {
+    case RunnerMode::request: return request_step();
+    case RunnerMode::acknowledge: return acknowledge_step();
+    case RunnerMode::approach: return approach_step();
+    case RunnerMode::in_tam: return in_tam_step();
+    case RunnerMode::exit: return exit_step();
+    case RunnerMode::inhibited:
+    case RunnerMode::leave:
+    case RunnerMode::explore: break;
+  }
+  explore();
+}
+
+// ---------------------------------------------------------------- explore
+
+void Mark1Controller::State::explore() {
+  // Notify the guardian of the last task while revolving around it.
+  if (ntf_pending) {
+    if (now < ntf_until) {
+      Message m = runner_message();
+      m.dir_feed = ntf_feed;
+      m.cnd_cnt = static_cast<std::uint8_t>(ntf_cnt);
+      m.colour = ntf_colour;  // addressed to the guardian of that task
+      out_all = m;
+    } else {
+      ntf_pending = false;
+    }
+  }
+  // A task is taken while its guardian advertises it, or while a runner
+  // announces (INH) that it is using it.
+  for (const auto& h : per.heard)
+    if ((h.from == Sender::guardian || (h.from == Sender::runner && h.msg.inh)) && h.msg.colour != 0)
+      guarded_t[h.msg.colour] = now;
+  // Forget the guardian we dealt with once we are away from it.
+  if (ignore_guardian >= 0) {
+    for (const auto& h : per.heard)
+      if (h.from == Sender::guardian && h.msg.id == ignore_guardian && !h.msg.inh && h.range_cm < 40.0)
+        ignore_until = std::max(ignore_until, now + 8.0);
+    if (now > ignore_until) ignore_guardian = -1;
+  }
+
+  if (mode == RunnerMode::leave) {
+    if (now >= leave_until) set_mode(RunnerMode::explore);
+    else return random_walk();
+  }
+  if (consider_inhibition()) return;
+  if (mode == RunnerMode::inhibited) set_mode(RunnerMode::explore);
+  // A runner is using a task right next to us: clear its mouth.
+  for (const auto& h : per.heard) {
+    if (h.from != Sender::runner || !h.msg.inh || h.msg.id == dev.robot_id) continue;
+    const hal::Colour c = mark1::colour_from_code(h.msg.colour);
+    for (const auto& t : per.tams)
+      if (t.colour == c && t.distance_cm < kClearTamCm) return move_vector(t.pos * -1.0, p.speed_cm_s);
+  }
+  if (consider_tail_join()) return;
+  if (consider_guardians()) return;
+  if (consider_unattended_task()) return;
+  // Stuck in traffic along the chain: walk off for a while.
+  if (blocked_since >= 0 && now - blocked_since > kJamS) {
+    blocked_since = -1;
+    set_mode(RunnerMode::leave);
+    leave_until = now + kJamLeaveS;
+    return random_walk();
+  }
+  if (!follow_chain(ignore_guardian)) random_walk();
+}
+
+bool Mark1Controller::State::consider_inhibition() {
+  // A guardian's echo of another runner's INH, from a guardian seen nearby.
+  bool heard_inh = false;
+  for (const auto& h : per.heard)
+    if (h.from == Sender::guardian && h.msg.inh && h.msg.id != dev.robot_id && h.seen &&
+        h.range_cm <= p.inhibition_range_cm)
+      heard_inh = true;
+  if (heard_inh) inhibit_heard_t = now;
+  if (mode == RunnerMode::inhibited) {
+    if (now - inhibit_heard_t > p.inhibition_timeout_s) return false;
+    // Clear the way in front of the task: back away from a TAM that is near.
+    if (!per.tams.empty() && per.tams.front().distance_cm < 30.0)
+      move_vector(per.tams.front().pos * -1.0, 0.5 * p.speed_cm_s);
+    else
+      stop();
+    return true;
+  }
+  if (!heard_inh) return false;
+  if (dev.random.bernoulli(p.inhibition_leave_probability)) {
+    set_mode(RunnerMode::leave);
+    leave_until = now + 2.0 * p.inhibition_timeout_s;
+    random_walk();
+  } else {
+    set_mode(RunnerMode::inhibited);
+    stop();
+  }
+  return true;
+}
+
+bool Mark1Controller::State::consider_tail_join() {
+  if (now < ignore_tdir_until) return false;
+  for (const auto& h : per.heard) {
+    const bool from_tail = h.from == Sender::tail || (h.from == Sender::guardian && h.msg.tail);
+    if (!from_tail || !h.msg.dir_feed || h.msg.req_res || !h.seen || h.range_cm > kTdirRangeCm) continue;
+    tail_id = h.msg.id;
+    tail_brn = h.msg.brn;
+    tail_link_no = h.msg.link_no;
+    set_mode(RunnerMode::request);
+    request_step();
+    return true;
+  }
+  return false;
+}
+
+bool Mark1Controller::State::consider_guardians() {
+  for (const auto& h : per.heard) {
+    if (h.from != Sender::guardian || !h.seen || h.range_cm > kGuardianContactCm) continue;
+    if (h.msg.id == ignore_guardian || h.msg.inh) continue;
+    const int cnd_g = h.msg.cnd_cnt;
+    const bool perform = (h.msg.conf && cnd_g == cnt) || (!h.msg.conf && cnd_g <= cnt);
+    if (!perform) {
+      // Skip: revolve around it (follow) and leave it be.
+      ignore_guardian = h.msg.id;
+      ignore_until = now + 8.0;
+      return false;
+    }
+    const hal::Colour c = mark1::colour_from_code(h.msg.colour);
+    for (const auto& t : per.tams)
+      if (t.colour == c && t.distance_cm < 60.0) {
+        approach_unattended = false;
+        approach_guardian = h.msg.id;
+        approach_colour = h.msg.colour;
+        approach_best_cm = 1e9;
+        approach_progress_t = now;
+        approach_tries = 0;
+        backoff_until = 0;
+        heard_hello = false;
+        feedback.reset();
+        set_mode(RunnerMode::approach);
+        approach_step();
+        return true;
+      }
+    return false;  // the TAM is not in sight yet: keep following
+  }
+  return false;
+}
+
+bool Mark1Controller::State::consider_unattended_task() {
+  for (const auto& t : per.tams) {
+    if (t.distance_cm > p.task_entry_cm) break;
+    const std::uint8_t code = mark1::colour_code(t.colour);
+    if (code == 0 || now - guarded_t[code] < kGuardedMemoryS) continue;
+    bool guarded = false;
+    for (const auto& s : per.robots)
+      if (s.colour == hal::Colour::cyan && (s.pos - t.pos).norm() < kUnattendedClearCm) guarded = true;
+    if (guarded) continue;
+    approach_unattended = true;
+    approach_guardian = -1;
+    approach_colour = code;
+    approach_best_cm = 1e9;
+    approach_progress_t = now;
+    approach_tries = 0;
+    backoff_until = 0;
+    heard_hello = false;
+    feedback.reset();
+    set_mode(RunnerMode::approach);
+    approach_step();
+    return true;
+  }
+  return false;
+}
+
+// ---------------------------------------------------------------- T protocol
+
+void Mark1Controller::State::request_step() {
+  stop();
+  for (const auto& h : per.heard) {
+    const bool from_tail = h.from == Sender::tail || (h.from == Sender::guardian && h.msg.tail);
+    // The T_RES of the tail we asked (it carries that tail's BRN and LNK_NO).
+    if (!from_tail || !h.msg.req_res || h.msg.brn != tail_brn || h.msg.link_no != tail_link_no) continue;
+    if (h.msg.id == dev.robot_id) {
+      join_brn = h.msg.brn;
+      join_link_no = mark1::next_link_no(h.msg.link_no);
+      set_mode(RunnerMode::acknowledge);
+      return acknowledge_step();
+    }
+    // Another runner was chosen: our request expires, move on.
+    ignore_tdir_until = now + 6.0;
+    set_mode(RunnerMode::explore);
+    return explore();
+  }
+  if (now - mode_since > p.t_res_timeout_s + 1.0) {
+    ignore_tdir_until = now + 3.0;
+    set_mode(RunnerMode::explore);
+    return explore();
+  }
+  Message m = runner_message();
+  m.req_res = true;
+  out_all = m;
+}
+
+void Mark1Controller::State::acknowledge_step() {
+  stop();
+  // The old tail is our predecessor: done when it speaks as a link (or, for
+  // the first link of a branch, when its guardian stops acting as tail).
+  for (const auto& h : per.heard) {
+    const bool old_tail_now_link =
+        join_link_no == 1 ? (h.from == Sender::guardian && h.msg.brn == join_brn && !h.msg.tail)
+                          : (h.from == Sender::link && h.msg.brn == join_brn &&
+                             h.msg.link_no == mark1::prev_link_no(join_link_no));
+    if (old_tail_now_link && h.range_cm < 45.0) {
+      role = Role::tail;
+      brn = join_brn;
+      link_no = join_link_no;
+      est = false;
+      last_join_t = now;
+      tres_id = -1;
+      closing = false;
+      sweep_phase_t = now;
+      out_all = chain_message();
+      return;
+    }
+  }
+  if (now - mode_since > p.t_res_timeout_s + 2.0) {
+    ignore_tdir_until = now + 6.0;
+    set_mode(RunnerMode::explore);
+    return explore();
+  }
+  Message m = runner_message();
+  m.tail = true;  // T_ACK
+  out_all = m;
+}
+
+// ---------------------------------------------------------------- tasks
+
+void Mark1Controller::State::approach_step() {
+  Message inh = runner_message();
+  inh.inh = true;
+  inh.colour = approach_colour;
+  out_all = inh;
+
+  for (std::uint8_t b : dev.tam_link.received())
+    if (b == TAM_ROBOT_HELLO) {
+      heard_hello = true;
+      set_mode(RunnerMode::in_tam);
+      return in_tam_step();
+    }
+
+  const hal::Colour c = mark1::colour_from_code(approach_colour);
+  const mark1::Seen* tam = nullptr;
+  for (const auto& t : per.tams)
+    if (t.colour == c) {
+      tam = &t;
+      break;
+    }
+  const auto give_up = [&] {
+    if (approach_guardian >= 0) {
+      ignore_guardian = approach_guardian;
+      ignore_until = now + 8.0;
+    }
+    set_mode(RunnerMode::explore);
+  };
+  if (now < backoff_until) {  // reversing out of a failed entry
+    wl = -0.6 * p.speed_cm_s - backoff_turn;
+    wr = -0.6 * p.speed_cm_s + backoff_turn;
+    return;
+  }
+  if (!tam) {
+    if (now - approach_progress_t > 3.0) give_up();
+    else stop();
+    return;
+  }
+  if (tam->distance_cm < approach_best_cm - 1.0) {
+    approach_best_cm = tam->distance_cm;
+    approach_progress_t = now;
+  } else if (now - approach_progress_t > kStuckS) {
+    if (++approach_tries >= kMaxTries) return give_up();
+    backoff_until = now + 1.5;
+    backoff_turn = dev.random.uniform(-1.5, 1.5);
+    approach_best_cm = 1e9;
+    approach_progress_t = now + 1.5;
+    return;
+  }
+
+  V2 target = tam->pos;
+  if (approach_guardian >= 0) {
+    const Heard* g = nullptr;
+    for (const auto& h : per.heard)
+      if (h.from == Sender::guardian && h.msg.id == approach_guardian) g = &h;
+    if (g) {
+      // Enter along the axis guardian -> TAM: go to a point in front of the
+      // mouth first, around the guardian if it is in the way.
+      V2 axis = g->pos - tam->pos;
+      const double al = axis.norm();
+      if (al > 1.0) {
+        axis = axis * (1.0 / al);
+        const V2 rel = tam->pos * -1.0;  // robot relative to the TAM LED
+        const double along = dot(rel, axis);
+        const double lateral = dot(rel, mark1::rot90_ccw(axis));
+        const V2 w = tam->pos + axis * 14.0;
+        if (along > 0 && along < 20.0 && std::abs(lateral) < 2.5) {
+          target = tam->pos;  // on the axis: straight in
+        } else {
+          target = w;
+          // The guardian blocks the straight path if we are behind it.
+          const V2 to_w = w;
+          const double lw2 = dot(to_w, to_w);
+          const double tg = lw2 > 1e-6 ? std::clamp(dot(g->pos, to_w) / lw2, 0.0, 1.0) : 0.0;
+          if ((to_w * tg - g->pos).norm() < 9.0) {
+            const V2 side = mark1::rot90_ccw(axis) * (lateral >= 0 ? 1.0 : -1.0);
+            target = g->pos + side * 13.0;
+          }
+          if (target.norm() < 2.0) target = tam->pos;
+        }
+      }
+    }
+  }
+  const double speed = tam->distance_cm < 20.0 ? 0.5 * p.speed_cm_s : p.speed_cm_s;
+  if (tam->distance_cm < 7.0) {  // inside the mouth: the LED bearing is unreliable
+    wl = wr = speed;
+    return;
+  }
+  drive_heading(target.angle(), speed);
+}
+
+void Mark1Controller::State::in_tam_step() {
+  Message inh = runner_message();
+  inh.inh = true;
+  inh.colour = approach_colour;
+  out_all = inh;
+  stop();
+  bool fresh = false;
+  for (std::uint8_t b : dev.tam_link.received()) {
+    fresh = true;
+    if (b == TAM_ROBOT_RIGHT) feedback = true;
+    else if (b == TAM_ROBOT_WRONG) feedback = false;
+  }
+  if (fresh) mode_since = now;
+  if (feedback) {
+    start_exit();
+    set_mode(RunnerMode::exit);
+    return exit_step();
+  }
+  if (now - mode_since > 3.0) {  // the TAM fell silent: leave without a result
+    start_exit();
+    set_mode(RunnerMode::exit);
+    return exit_step();
+  }
+  dev.tam_link.send_byte(dev.robot_id);
+}
+
+// Leaving the TAM: one full turn on the spot scanning the proximity sensors
+// (in the booth the opening is the direction with the front clear and the
+// back wall behind), turn back to the best heading, then drive straight out.
+void Mark1Controller::State::exit_step() {
+  Message inh = runner_message();
+  inh.inh = true;
+  inh.colour = approach_colour;
+  out_all = inh;
+  const double dt = dev.clock.period_s();
+  const auto cmd = dev.wheels.commanded_cm_s();
+  const double turned = (cmd.right_cm_s - cmd.left_cm_s) / hal::kAxleLengthCm * dt;
+  const double spin_speed = 0.75 * p.turn_speed_cm_s;
+  if (exit_turned_rad < 2 * mark1::kPi) {  // scanning
+    exit_turned_rad += turned;
+    const double score = prox[0].value + prox[7].value + 0.5 * (prox[1].value + prox[6].value) -
+                         0.5 * (prox[3].value + prox[4].value);
+    if (score < exit_best_score) {
+      exit_best_score = score;
+      exit_best_rad = exit_turned_rad;
+    }
+    exit_driven_cm = 0;
+    return spin(1.0, spin_speed);
+  }
+  if (!exit_aligned) {  // turn on to the best heading of the scan
+    exit_turned_rad += turned;
+    const double left = exit_best_rad + 2 * mark1::kPi - exit_turned_rad;
+    if (left > 0.03) {
+      const double sp = std::min(spin_speed, std::max(0.3, left * hal::kAxleLengthCm / 2.0 / dt));
+      return spin(1.0, sp);
+    }
+    exit_aligned = true;
+  }
+  const double goal = approach_unattended ? p.guardian_exit_cm : 12.0;
+  if (exit_driven_cm >= goal || (now - mode_since > 45.0)) {
+    if (approach_unattended) return become_guardian(feedback.value_or(false));
+    if (feedback) {
+      ntf_pending = true;
+      ntf_feed = *feedback;
+      if (*feedback) ++cnt;
+      ntf_cnt = cnt;
+      ntf_colour = approach_colour;
+      ntf_until = now + p.g_ntf_s;
+      if (cnt >= p.tasks) cnt = 0;  // a whole sequence: start again
+    }
+    ignore_guardian = approach_guardian;
+    ignore_until = now + 8.0;
+    set_mode(RunnerMode::explore);
+    return explore();
+  }
+  // Something in the way (a runner, the guardian): wait for it to clear.
+  const double front = std::max({prox[0].value, prox[7].value, 0.5 * prox[1].value, 0.5 * prox[6].value});
+  if (front > 0.25 && exit_driven_cm > 10.0) return stop();
+  const double v = 0.6 * p.speed_cm_s;
+  exit_driven_cm += v * dt;
+  wl = wr = v;
+}
+
+void Mark1Controller::State::become_guardian(bool positive) {
+  role = Role::guardian;
+  cnd = positive ? 0 : 1;
+  conf = positive;
+  colour = approach_colour;
+  in_chain = positive;  // the first guardian is where the chain starts
+  g_est = false;
+  g_tail = positive;
+  complete = false;
+  brn = 0;
+  link_no = 0;
+  last_join_t = now;
+  tres_id = -1;
+  stop();
+}
+
+}  // namespace tsswarm::controller

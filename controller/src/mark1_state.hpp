@@ -1,0 +1,142 @@
+#pragma once
+// The Mark I state machine's data and its per-role step functions. Internal
+// to the controller library: mark1_controller.cpp (dispatch, messages, motion
+// primitives), mark1_runner.cpp, mark1_guardian.cpp, mark1_chain.cpp.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "mark1_perception.hpp"
+#include "tsswarm/controller/mark1_controller.hpp"
+
+namespace tsswarm::controller {
+
+struct Mark1Controller::State {
+  State(const hal::RobotDevices& d, const Mark1Params& p);
+
+  hal::RobotDevices dev;
+  Mark1Params p;
+  mark1::Perception per;
+  std::array<hal::ProximityReading, hal::kProximityCount> prox{};
+  double now = 0;  // s, from the step clock
+
+  Role role = Role::runner;
+  RunnerMode mode = RunnerMode::explore;
+  double mode_since = 0;
+
+  // ---- outputs of this step
+  double wl = 0, wr = 0;  // wheel speeds, cm/s
+  std::optional<mark1::Message> out_all;  // sent on every emitter (none = silent)
+  std::optional<mark1::Message> out_dir;  // T_DIR variant, on one emitter
+  int dir_emitter = -1;
+
+  // ---- runner
+  int cnt = 0;
+  int walk_turn_steps = 0, walk_turn_sign = 1;
+  // Guardian last dealt with: its G_ADVs are ignored until we are away.
+  int ignore_guardian = -1;
+  double ignore_until = 0;
+  // G_NTF to send while revolving (after a performed task).
+  bool ntf_pending = false;
+  bool ntf_feed = false;
+  int ntf_cnt = 0;
+  std::uint8_t ntf_colour = 0;
+  double ntf_until = 0;
+  // Task being approached.
+  bool approach_unattended = false;  // no guardian: become its guardian
+  int approach_guardian = -1;        // guardian's ID (-1 = none)
+  std::uint8_t approach_colour = 0;  // task colour code
+  double approach_best_cm = 1e9;     // closest the TAM LED has been
+  double approach_progress_t = 0;    // last time approach_best_cm improved
+  int approach_tries = 0;
+  double backoff_until = 0;          // reversing out of a failed entry
+  double backoff_turn = 0;
+  // In the TAM.
+  bool heard_hello = false;
+  std::optional<bool> feedback;      // right / wrong from the TAM
+  double exit_turned_rad = 0;
+  double exit_driven_cm = 0;
+  double exit_best_score = 1e9;
+  double exit_best_rad = 0;
+  bool exit_aligned = false;
+  // T protocol (runner side).
+  int tail_id = -1;                  // tail we asked
+  std::uint8_t tail_brn = 0, tail_link_no = 0;  // its BRN and LNK_NO
+  std::uint8_t join_brn = 0, join_link_no = 0;
+  double ignore_tdir_until = 0;
+  // Inhibition.
+  double inhibit_heard_t = -1e9;
+  std::array<double, 8> guarded_t{-1e9, -1e9, -1e9, -1e9, -1e9, -1e9, -1e9, -1e9};  // last G_ADV per colour code
+  double leave_until = 0;
+  double blocked_since = -1;  // following, but blocked by others since
+
+  // ---- guardian
+  int cnd = 0;
+  bool conf = false;
+  std::uint8_t colour = 0;
+  bool in_chain = false;
+  bool g_est = false;
+  bool g_tail = false;   // acting as tail of a branch
+  bool complete = false;
+  std::vector<std::pair<int, double>> ntf_done;  // runner ID -> time applied
+  int echo_id = -1;      // runner whose inhibition is echoed
+  double echo_until = 0;
+
+  // ---- chain (link / tail / guardian as tail)
+  std::uint8_t brn = 0;
+  std::uint8_t link_no = 0;
+  bool est = false;       // link frozen
+  double last_join_t = 0; // tail: last time a runner joined (or tail since)
+  int tres_id = -1;       // tail: runner (or guardian) the T_RES is for
+  double tres_until = 0;
+  bool closing = false;   // tail: handing over to a guardian
+  int closing_guardian = -1;
+  double sweep_phase_t = 0;
+  double last_dir = mark1::kPi;  // tail: bearing of the T_DIR sector
+
+  // ---- steps
+  void step();
+  void sense();
+  void act();
+
+  void runner_step();
+  void guardian_step();
+  void link_step();
+  void tail_step();
+
+  // runner helpers
+  void explore();
+  bool consider_guardians();
+  bool consider_unattended_task();
+  bool consider_tail_join();
+  bool consider_inhibition();
+  void approach_step();
+  void in_tam_step();
+  void exit_step();
+  void request_step();
+  void acknowledge_step();
+  void become_guardian(bool positive);
+  void start_exit();
+  void set_mode(RunnerMode m);
+  mark1::Message runner_message() const;
+
+  // chain helpers
+  const mark1::Heard* find_member(std::uint8_t brn, std::uint8_t link_no) const;
+  const mark1::Heard* predecessor() const;
+  const mark1::Heard* successor() const;
+  bool tail_protocol(mark1::Message& m, double dir_bearing, bool offer);
+  mark1::Message chain_message() const;
+
+  // motion
+  void drive_heading(double heading_rad, double speed_cm_s);
+  void move_vector(mark1::V2 v, double speed_cm_s);  // forward or backward
+  void spin(double sign, double speed_cm_s);
+  void stop() { wl = wr = 0; }
+  bool obstacle_ahead(double threshold) const;
+  mark1::V2 proximity_vector() const;
+  void random_walk();
+  bool follow_chain(int ignore_id);
+};
+
+}  // namespace tsswarm::controller
