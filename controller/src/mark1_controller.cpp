@@ -103,6 +103,9 @@ void Mark1Controller::State::step() {
 }
 
 void Mark1Controller::State::sense() {
+  // Heading by odometry: what the wheels were told last step (steppers).
+  const auto cmd = dev.wheels.commanded_cm_s();
+  odo_heading = mark1::wrap_pi(odo_heading + (cmd.right_cm_s - cmd.left_cm_s) / hal::kAxleLengthCm * dev.clock.period_s());
   now = dev.clock.time_s();
   prox = dev.proximity.read();
   per.update(dev.rab_rx.packets(), dev.camera.blobs());

@@ -19,6 +19,8 @@ constexpr double kTdirRangeCm = 25.0;        // T_DIR farther than this is not f
 constexpr double kUnattendedClearCm = 30.0;  // no cyan robot this close to the TAM
 constexpr double kGuardedMemoryS = 5.0;      // a G_ADV with a colour marks it guarded this long
 constexpr double kStuckS = 4.0;
+constexpr double kGiveUpS = 30.0;    // a task we failed to enter is left alone this long
+constexpr double kScanRadiusCm = 17.0;  // circle an unattended TAM's LED at this distance
 constexpr double kJamS = 3.0;        // blocked this long while following -> leave
 constexpr double kJamLeaveS = 6.0;
 constexpr double kClearTamCm = 28.0;        // keep this far from a TAM in use
@@ -176,6 +178,7 @@ bool Mark1Controller::State::consider_guardians() {
         approach_colour = h.msg.colour;
         approach_best_cm = 1e9;
         approach_progress_t = now;
+        tam_seen_t = now;
         approach_tries = 0;
         backoff_until = 0;
         heard_hello = false;
@@ -193,12 +196,15 @@ bool Mark1Controller::State::consider_unattended_task() {
   for (const auto& t : per.tams) {
     if (t.distance_cm > p.task_entry_cm) break;
     const std::uint8_t code = mark1::colour_code(t.colour);
-    if (code == 0 || now - guarded_t[code] < kGuardedMemoryS) continue;
+    if (code == 0 || now - guarded_t[code] < kGuardedMemoryS || now < busy_until[code]) continue;
     bool guarded = false;
     for (const auto& s : per.robots)
       if (s.colour == hal::Colour::cyan && (s.pos - t.pos).norm() < kUnattendedClearCm) guarded = true;
     if (guarded) continue;
     approach_unattended = true;
+    scan_phase = 0;
+    scan_since = now;
+    tam_seen_t = now;
     approach_guardian = -1;
     approach_colour = code;
     approach_best_cm = 1e9;
@@ -298,6 +304,7 @@ void Mark1Controller::State::approach_step() {
       break;
     }
   const auto give_up = [&] {
+    if (approach_unattended) busy_until[approach_colour] = now + kGiveUpS;
     if (approach_guardian >= 0) {
       ignore_guardian = approach_guardian;
       ignore_until = now + 8.0;
@@ -309,9 +316,14 @@ void Mark1Controller::State::approach_step() {
     wr = -0.6 * p.speed_cm_s + backoff_turn;
     return;
   }
-  if (!tam) {
-    if (now - approach_progress_t > 3.0) give_up();
+  if (!tam) {  // missed by the camera: wait a little
+    if (now - tam_seen_t > 3.0) give_up();
     else stop();
+    return;
+  }
+  tam_seen_t = now;
+  if (approach_unattended) {
+    if (!unattended_entry(*tam)) give_up();
     return;
   }
   if (tam->distance_cm < approach_best_cm - 1.0) {
@@ -365,6 +377,85 @@ void Mark1Controller::State::approach_step() {
     return;
   }
   drive_heading(target.angle(), speed);
+}
+
+// Entering a TAM nobody guards: the opening faces the arena, so circling the
+// LED at a fixed distance is blocked by the arena wall on both sides of it;
+// the opening is half-way between the two blocked directions. Returns false
+// when the attempt should be abandoned.
+bool Mark1Controller::State::unattended_entry(const mark1::Seen& tam) {
+  const double from_led = mark1::wrap_pi(odo_heading + tam.angle_rad + mark1::kPi);
+  const double d = tam.distance_cm;
+  const bool blocked = std::max(prox[0].value, prox[7].value) > 0.2 || std::max(prox[1].value, prox[6].value) > 0.35;
+  // Circle with the LED on the left (sign +1, CW around it) or on the right
+  // (sign -1, CCW), holding distance R.
+  const auto circle = [&](double sign) {
+    const V2 u = tam.pos * (1.0 / std::max(d, 1.0));
+    const V2 tangent = sign > 0 ? mark1::rot90_cw(u) : mark1::rot90_ccw(u);
+    const double err = std::clamp((d - kScanRadiusCm) * 0.15, -1.0, 1.0);
+    drive_heading((tangent + u * err).angle(), 0.6 * p.speed_cm_s);
+  };
+  if (now - scan_since > 90.0) return false;
+  switch (scan_phase) {
+    case 0:  // go near
+      if (d <= kScanRadiusCm + 2.0 || (blocked && d < 30.0)) {
+        scan_phase = 1;
+        mode_since = now;
+        return true;
+      }
+      drive_heading(tam.angle_rad, p.speed_cm_s);
+      return true;
+    case 1:  // circle CCW around the LED until blocked
+      if ((blocked && now - mode_since > 1.0) || now - mode_since > 25.0) {
+        scan_a = from_led;
+        scan_phase = 2;
+        mode_since = now;
+        return true;
+      }
+      circle(-1.0);
+      return true;
+    case 2:  // and CW until blocked
+      if ((blocked && now - mode_since > 2.0) || now - mode_since > 40.0) {
+        scan_b = from_led;
+        // The opening is on the arc from b CCW to a.
+        const double arc = std::fmod(scan_a - scan_b + 4 * mark1::kPi, 2 * mark1::kPi);
+        scan_mid = mark1::wrap_pi(scan_b + arc / 2);
+        scan_phase = 3;
+        mode_since = now;
+        return true;
+      }
+      circle(1.0);
+      return true;
+    case 3: {  // back CCW to the middle of the arc
+      const double left = mark1::wrap_pi(scan_mid - from_led);
+      if (std::abs(left) < 0.06 || now - mode_since > 25.0) {
+        scan_phase = 4;
+        mode_since = now;
+        return true;
+      }
+      circle(left > 0 ? -1.0 : 1.0);
+      return true;
+    }
+    default: {  // face the LED and drive straight in
+      if (now - mode_since > 20.0) {
+        scan_phase = 0;
+        if (++approach_tries >= kMaxTries) return false;
+        backoff_until = now + 2.0;
+        backoff_turn = 0;
+        return true;
+      }
+      if (d < 8.0) {
+        wl = wr = 0.5 * p.speed_cm_s;
+        return true;
+      }
+      if (std::abs(tam.angle_rad) > 0.08) {
+        spin(tam.angle_rad > 0 ? 1.0 : -1.0, std::min(p.turn_speed_cm_s, 1.0 + 8.0 * std::abs(tam.angle_rad)));
+        return true;
+      }
+      drive_heading(tam.angle_rad, 0.5 * p.speed_cm_s);
+      return true;
+    }
+  }
 }
 
 void Mark1Controller::State::in_tam_step() {

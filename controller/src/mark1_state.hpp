@@ -20,6 +20,7 @@ struct Mark1Controller::State {
   mark1::Perception per;
   std::array<hal::ProximityReading, hal::kProximityCount> prox{};
   double now = 0;  // s, from the step clock
+  double odo_heading = 0;  // rad, integrated from the wheel commands
 
   Role role = Role::runner;
   RunnerMode mode = RunnerMode::explore;
@@ -50,6 +51,12 @@ struct Mark1Controller::State {
   double approach_best_cm = 1e9;     // closest the TAM LED has been
   double approach_progress_t = 0;    // last time approach_best_cm improved
   int approach_tries = 0;
+  double tam_seen_t = 0;             // last time the camera saw the TAM
+  // Unattended TAM: find its opening by circling the LED both ways until
+  // blocked (phase 0 go near, 1 circle CCW, 2 circle CW, 3 back to the middle,
+  // 4 straight in). Angles are directions LED -> robot in the odometry frame.
+  int scan_phase = 0;
+  double scan_a = 0, scan_b = 0, scan_mid = 0, scan_since = 0;
   double backoff_until = 0;          // reversing out of a failed entry
   double backoff_turn = 0;
   // In the TAM.
@@ -67,6 +74,7 @@ struct Mark1Controller::State {
   double ignore_tdir_until = 0;
   // Inhibition.
   double inhibit_heard_t = -1e9;
+  std::array<double, 8> busy_until{};  // per colour code: do not try to enter before
   std::array<double, 8> guarded_t{-1e9, -1e9, -1e9, -1e9, -1e9, -1e9, -1e9, -1e9};  // last G_ADV per colour code
   double leave_until = 0;
   double blocked_since = -1;  // following, but blocked by others since
@@ -112,6 +120,7 @@ struct Mark1Controller::State {
   bool consider_tail_join();
   bool consider_inhibition();
   void approach_step();
+  bool unattended_entry(const mark1::Seen& tam);
   void in_tam_step();
   void exit_step();
   void request_step();
