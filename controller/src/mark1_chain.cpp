@@ -245,6 +245,13 @@ void Mark1Controller::State::tail_step() {
     if (now - mode_since > kCloseTimeoutS) {
       closing = false;
     } else {
+      // Close up to the guardian first, so that the branch has no gap there.
+      for (const auto& h : per.heard)
+        if (h.from == Sender::guardian && h.msg.id == closing_guardian && h.seen &&
+            h.range_cm > p.link_spacing_cm + 2.0) {
+          move_vector(h.pos, p.link_speed_cm_s);
+          mode_since = std::max(mode_since, now - kCloseTimeoutS + 3.0);  // keep trying while it closes
+        }
       m.req_res = true;  // handover request: T_RES addressed to the guardian
       m.id = static_cast<std::uint8_t>(closing_guardian);
       out_all = m;

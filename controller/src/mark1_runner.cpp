@@ -292,6 +292,7 @@ void Mark1Controller::State::approach_step() {
   for (std::uint8_t b : dev.tam_link.received())
     if (b == TAM_ROBOT_HELLO) {
       heard_hello = true;
+      entry_heading = odo_heading;
       set_mode(RunnerMode::in_tam);
       return in_tam_step();
     }
@@ -484,35 +485,19 @@ void Mark1Controller::State::in_tam_step() {
   dev.tam_link.send_byte(dev.robot_id);
 }
 
-// Leaving the TAM: one full turn on the spot scanning the proximity sensors
-// (in the booth the opening is the direction with the front clear and the
-// back wall behind), turn back to the best heading, then drive straight out.
+// Leaving the TAM: the robot drove in straight, so the way out is the
+// heading it entered with, turned round (odometry); then straight out.
 void Mark1Controller::State::exit_step() {
   Message inh = runner_message();
   inh.inh = true;
   inh.colour = approach_colour;
   out_all = inh;
   const double dt = dev.clock.period_s();
-  const auto cmd = dev.wheels.commanded_cm_s();
-  const double turned = (cmd.right_cm_s - cmd.left_cm_s) / hal::kAxleLengthCm * dt;
-  const double spin_speed = 0.75 * p.turn_speed_cm_s;
-  if (exit_turned_rad < 2 * mark1::kPi) {  // scanning
-    exit_turned_rad += turned;
-    const double score = prox[0].value + prox[7].value + 0.5 * (prox[1].value + prox[6].value) -
-                         0.5 * (prox[3].value + prox[4].value);
-    if (score < exit_best_score) {
-      exit_best_score = score;
-      exit_best_rad = exit_turned_rad;
-    }
-    exit_driven_cm = 0;
-    return spin(1.0, spin_speed);
-  }
-  if (!exit_aligned) {  // turn on to the best heading of the scan
-    exit_turned_rad += turned;
-    const double left = exit_best_rad + 2 * mark1::kPi - exit_turned_rad;
-    if (left > 0.03) {
-      const double sp = std::min(spin_speed, std::max(0.3, left * hal::kAxleLengthCm / 2.0 / dt));
-      return spin(1.0, sp);
+  if (!exit_aligned) {
+    const double left = mark1::wrap_pi(entry_heading + mark1::kPi - odo_heading);
+    if (std::abs(left) > 0.03 && now - mode_since < 15.0) {
+      const double sp = std::min(0.75 * p.turn_speed_cm_s, std::max(0.3, std::abs(left) * hal::kAxleLengthCm / 2.0 / dt));
+      return spin(left > 0 ? 1.0 : -1.0, sp);
     }
     exit_aligned = true;
   }

@@ -67,6 +67,7 @@ struct Mark1Controller::State {
   double exit_best_score = 1e9;
   double exit_best_rad = 0;
   bool exit_aligned = false;
+  double entry_heading = 0;  // odometry heading when the TAM said HELLO
   // T protocol (runner side).
   int tail_id = -1;                  // tail we asked
   std::uint8_t tail_brn = 0, tail_link_no = 0;  // its BRN and LNK_NO
