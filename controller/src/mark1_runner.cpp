@@ -18,7 +18,8 @@ constexpr double kGuardianContactCm = 20.0;  // a G_ADV this close is "reaching 
 constexpr double kTdirRangeCm = 25.0;        // T_DIR farther than this is not for us
 constexpr double kUnattendedClearCm = 30.0;  // no cyan robot this close to the TAM
 constexpr double kGuardedMemoryS = 5.0;      // a G_ADV with a colour marks it guarded this long
-constexpr double kStuckS = 4.0;
+constexpr double kApproachS = 30.0;     // a guided entry that takes longer is abandoned
+constexpr double kMouthPointCm = 14.0;  // the point in front of the mouth, from the LED
 constexpr double kGiveUpS = 30.0;    // a task we failed to enter is left alone this long
 constexpr double kScanRadiusCm = 17.0;  // circle an unattended TAM's LED at this distance
 constexpr double kJamS = 3.0;        // blocked this long while following -> leave
@@ -183,6 +184,8 @@ bool Mark1Controller::State::consider_guardians() {
         backoff_until = 0;
         heard_hello = false;
         feedback.reset();
+        axis_known = false;
+        scan_phase = 0;
         set_mode(RunnerMode::approach);
         approach_step();
         return true;
@@ -327,55 +330,55 @@ void Mark1Controller::State::approach_step() {
     if (!unattended_entry(*tam)) give_up();
     return;
   }
-  if (tam->distance_cm < approach_best_cm - 1.0) {
-    approach_best_cm = tam->distance_cm;
-    approach_progress_t = now;
-  } else if (now - approach_progress_t > kStuckS) {
-    if (++approach_tries >= kMaxTries) return give_up();
-    backoff_until = now + 1.5;
-    backoff_turn = dev.random.uniform(-1.5, 1.5);
-    approach_best_cm = 1e9;
-    approach_progress_t = now + 1.5;
-    return;
-  }
+  if (now - mode_since > kApproachS) return give_up();
+  guided_entry(*tam);
+}
 
-  V2 target = tam->pos;
-  if (approach_guardian >= 0) {
-    const Heard* g = nullptr;
-    for (const auto& h : per.heard)
-      if (h.from == Sender::guardian && h.msg.id == approach_guardian) g = &h;
-    if (g) {
-      // Enter along the axis guardian -> TAM: go to a point in front of the
-      // mouth first, around the guardian if it is in the way.
-      V2 axis = g->pos - tam->pos;
-      const double al = axis.norm();
-      if (al > 1.0) {
-        axis = axis * (1.0 / al);
-        const V2 rel = tam->pos * -1.0;  // robot relative to the TAM LED
-        const double along = dot(rel, axis);
-        const double lateral = dot(rel, mark1::rot90_ccw(axis));
-        const V2 w = tam->pos + axis * 14.0;
-        if (along > 0 && along < 20.0 && std::abs(lateral) < 2.5) {
-          target = tam->pos;  // on the axis: straight in
-        } else {
-          target = w;
-          // The guardian blocks the straight path if we are behind it.
-          const V2 to_w = w;
-          const double lw2 = dot(to_w, to_w);
-          const double tg = lw2 > 1e-6 ? std::clamp(dot(g->pos, to_w) / lw2, 0.0, 1.0) : 0.0;
-          if ((to_w * tg - g->pos).norm() < 9.0) {
-            const V2 side = mark1::rot90_ccw(axis) * (lateral >= 0 ? 1.0 : -1.0);
-            target = g->pos + side * 13.0;
-          }
-          if (target.norm() < 2.0) target = tam->pos;
-        }
+// Entering a guarded TAM: the guardian stands on the booth's axis (it drove
+// straight out of it), so the line guardian -> LED is the way in. The axis is
+// kept in the odometry frame, so a step without the guardian's message (loss)
+// changes nothing. Go to a point on the axis in front of the mouth (round the
+// guardian if it is in the way), face the LED, drive straight in.
+void Mark1Controller::State::guided_entry(const mark1::Seen& tam) {
+  for (const auto& h : per.heard)
+    if (h.from == Sender::guardian && h.msg.id == approach_guardian && h.seen) {
+      const V2 ax = h.pos - tam.pos;
+      if (ax.norm() > 8.0 && scan_phase == 0) {
+        axis_odo = mark1::wrap_pi(ax.angle() + odo_heading);
+        axis_known = true;
+        guardian_pos = h.pos;
+        guardian_seen_t = now;
       }
     }
+  const double speed = tam.distance_cm < 20.0 ? 0.5 * p.speed_cm_s : p.speed_cm_s;
+  if (scan_phase == 4 || !axis_known) {  // final: straight at the LED
+    if (tam.distance_cm < 8.0) {
+      wl = wr = 0.5 * p.speed_cm_s;
+      return;
+    }
+    if (std::abs(tam.angle_rad) > 0.1)
+      return spin(tam.angle_rad > 0 ? 1.0 : -1.0, std::min(p.turn_speed_cm_s, 1.0 + 8.0 * std::abs(tam.angle_rad)));
+    return drive_heading(tam.angle_rad, 0.5 * p.speed_cm_s);
   }
-  const double speed = tam->distance_cm < 20.0 ? 0.5 * p.speed_cm_s : p.speed_cm_s;
-  if (tam->distance_cm < 7.0) {  // inside the mouth: the LED bearing is unreliable
-    wl = wr = speed;
-    return;
+  const V2 axis = V2::polar(1.0, axis_odo - odo_heading);
+  const V2 rel = tam.pos * -1.0;  // robot relative to the LED
+  const double along = dot(rel, axis);
+  const double lateral = dot(rel, mark1::rot90_ccw(axis));
+  const V2 w = tam.pos + axis * kMouthPointCm;
+  if (w.norm() < 2.5 || (along > 0 && along < kMouthPointCm + 3.0 && std::abs(lateral) < 2.0)) {
+    scan_phase = 4;
+    return stop();
+  }
+  V2 target = w;
+  if (now - guardian_seen_t < 2.0) {
+    // The guardian blocks the straight path to w if we are behind it.
+    const V2 g = guardian_pos;
+    const double lw2 = dot(w, w);
+    const double tg = lw2 > 1e-6 ? std::clamp(dot(g, w) / lw2, 0.0, 1.0) : 0.0;
+    if ((w * tg - g).norm() < 9.0) {
+      const V2 side = mark1::rot90_ccw(axis) * (lateral >= 0 ? 1.0 : -1.0);
+      target = g + side * 13.0;
+    }
   }
   drive_heading(target.angle(), speed);
 }

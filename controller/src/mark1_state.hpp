@@ -57,6 +57,11 @@ struct Mark1Controller::State {
   // 4 straight in). Angles are directions LED -> robot in the odometry frame.
   int scan_phase = 0;
   double scan_a = 0, scan_b = 0, scan_mid = 0, scan_since = 0;
+  // Guided entry: the booth's axis (direction LED -> guardian, odometry frame).
+  bool axis_known = false;
+  double axis_odo = 0;
+  mark1::V2 guardian_pos;
+  double guardian_seen_t = -1e9;
   double backoff_until = 0;          // reversing out of a failed entry
   double backoff_turn = 0;
   // In the TAM.
@@ -122,6 +127,7 @@ struct Mark1Controller::State {
   bool consider_inhibition();
   void approach_step();
   bool unattended_entry(const mark1::Seen& tam);
+  void guided_entry(const mark1::Seen& tam);
   void in_tam_step();
   void exit_step();
   void request_step();
