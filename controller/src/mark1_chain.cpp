@@ -43,7 +43,8 @@ const Heard* Mark1Controller::State::predecessor() const {
   if (link_no == 1) {  // the guardian that started the branch
     const Heard* best = nullptr;
     for (const auto& h : per.heard)
-      if (h.from == Sender::guardian && h.msg.brn == brn && (!best || h.range_cm < best->range_cm)) best = &h;
+      if (h.from == Sender::guardian && h.msg.brn == brn && (!best || h.range_cm < best->range_cm))
+        best = &h;
     return best;
   }
   return find_member(brn, mark1::prev_link_no(link_no));
@@ -183,7 +184,9 @@ void Mark1Controller::State::link_step() {
     }
   }
   out_all = chain_message();
-  if (est) return;  // established: frozen in place
+  // Established: frozen in place (thesis), except that a gap wider than the
+  // tolerance is still closed when p.link_close_gaps_when_established.
+  if (est && !p.link_close_gaps_when_established) return;
 
   // Geometry from the camera: the two nearest chain members (Fig 3.7).
   const mark1::Seen* a = nullptr;
@@ -196,6 +199,24 @@ void Mark1Controller::State::link_step() {
       break;
     }
   }
+  // Better still: its own two neighbours, identified by BRN and LNK_NO over
+  // the RAB and located by the camera, when both are matched this step.
+  {
+    const Heard* hp = predecessor();
+    const Heard* hs = successor();
+    const mark1::Seen* sp = nullptr;
+    const mark1::Seen* ss = nullptr;
+    for (const auto& r : per.robots) {
+      if (r.heard < 0) continue;
+      const Heard* h = &per.heard[static_cast<std::size_t>(r.heard)];
+      if (h == hp) sp = &r;
+      if (h == hs) ss = &r;
+    }
+    if (sp && ss) {
+      a = sp;
+      b = ss;
+    }
+  }
   if (!a) return;
   const double target = p.link_spacing_cm, tol = p.link_spacing_tolerance_cm;
   V2 v;
@@ -203,9 +224,10 @@ void Mark1Controller::State::link_step() {
   const mark1::Seen* far = a;
   if (b && std::abs(b->distance_cm - target) > std::abs(a->distance_cm - target)) far = b;
   const double err = far->distance_cm - target;
-  if (std::abs(err) > tol) v = v + far->pos * ((err > 0 ? 1.0 : -1.0) / std::max(far->distance_cm, 1.0));
+  if (std::abs(err) > tol && (!est || err > 0))
+    v = v + far->pos * ((err > 0 ? 1.0 : -1.0) / std::max(far->distance_cm, 1.0));
   // Alignment: towards the circular mean of the two bearings.
-  if (b) {
+  if (b && !est) {
     const double dev_from_straight = mark1::kPi - std::abs(mark1::wrap_pi(a->angle_rad - b->angle_rad));
     if (dev_from_straight > p.link_alignment_tolerance_deg * kDegToRad) {
       const double sx = std::cos(a->angle_rad) + std::cos(b->angle_rad);

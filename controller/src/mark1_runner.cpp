@@ -258,7 +258,7 @@ void Mark1Controller::State::acknowledge_step() {
   // the first link of a branch, when its guardian stops acting as tail).
   for (const auto& h : per.heard) {
     const bool old_tail_now_link =
-        join_link_no == 1 ? (h.from == Sender::guardian && h.msg.brn == join_brn && !h.msg.tail)
+        join_link_no == 1 ? (h.from == Sender::guardian && h.msg.chain && h.msg.brn == join_brn && !h.msg.tail)
                           : (h.from == Sender::link && h.msg.brn == join_brn &&
                              h.msg.link_no == mark1::prev_link_no(join_link_no));
     if (old_tail_now_link && h.range_cm < 45.0) {

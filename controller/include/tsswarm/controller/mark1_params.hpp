@@ -24,6 +24,7 @@ struct Mark1Params {
   double link_spacing_tolerance_cm = 5.0;  // no distance correction within +-
   double link_alignment_tolerance_deg = 10.0;  // no alignment correction within +-
   double link_speed_cm_s = 3.0;            // speed of link corrections
+  bool link_close_gaps_when_established = true;  // thesis: false (links freeze)
 
   // Tail (Fig 3.9, 3.10)
   double tail_join_timeout_s = 25.0;   // no join for this long -> sweep
