@@ -303,7 +303,7 @@ void Mark1Controller::State::tail_step() {
     dir = mark1::wrap_pi(pred->angle_rad + mark1::kPi);
     last_dir = dir;
     const double err = pred->distance_cm - p.link_spacing_cm;
-    if (std::abs(err) > p.link_spacing_tolerance_cm) {
+    if (std::abs(err) > p.tail_spacing_tolerance_cm) {
       in_place = false;
       v = pred->pos * ((err > 0 ? 1.0 : -1.0) / std::max(pred->distance_cm, 1.0));
     }

@@ -16,6 +16,7 @@ using mark1::V2;
 namespace {
 constexpr double kGuardianContactCm = 20.0;  // a G_ADV this close is "reaching the guardian"
 constexpr double kTdirRangeCm = 25.0;        // T_DIR farther than this is not for us
+constexpr double kTdirMinCm = 12.0;          // nearer than this we would join too close
 constexpr double kUnattendedClearCm = 30.0;  // no cyan robot this close to the TAM
 constexpr double kGuardedMemoryS = 5.0;      // a G_ADV with a colour marks it guarded this long
 constexpr double kApproachS = 30.0;     // a guided entry that takes longer is abandoned
@@ -148,7 +149,7 @@ bool Mark1Controller::State::consider_tail_join() {
   if (now < ignore_tdir_until) return false;
   for (const auto& h : per.heard) {
     const bool from_tail = h.from == Sender::tail || (h.from == Sender::guardian && h.msg.tail);
-    if (!from_tail || !h.msg.dir_feed || h.msg.req_res || !h.seen || h.range_cm > kTdirRangeCm) continue;
+    if (!from_tail || !h.msg.dir_feed || h.msg.req_res || !h.seen || h.range_cm > kTdirRangeCm || h.range_cm < kTdirMinCm) continue;
     tail_id = h.msg.id;
     tail_brn = h.msg.brn;
     tail_link_no = h.msg.link_no;

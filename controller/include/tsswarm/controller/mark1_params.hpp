@@ -27,6 +27,7 @@ struct Mark1Params {
   bool link_close_gaps_when_established = true;  // thesis: false (links freeze)
 
   // Tail (Fig 3.9, 3.10)
+  double tail_spacing_tolerance_cm = 5.0;  // the tail corrects its spacing beyond +-
   double tail_join_timeout_s = 25.0;   // no join for this long -> sweep
   double tail_sweep_speed_cm_s = 2.0;  // sweep motion speed
   double tail_sweep_move_s = 1.0;      // sweep: move for ...
