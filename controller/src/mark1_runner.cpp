@@ -25,7 +25,8 @@ constexpr double kGiveUpS = 30.0;    // a task we failed to enter is left alone 
 constexpr double kScanRadiusCm = 17.0;  // circle an unattended TAM's LED at this distance
 constexpr double kJamS = 3.0;        // blocked this long while following -> leave
 constexpr double kJamLeaveS = 6.0;
-constexpr double kClearTamCm = 28.0;        // keep this far from a TAM in use
+constexpr double kClearTamCm = 28.0;
+constexpr double kExitTimeoutS = 120.0;  // give up waiting for the way out        // keep this far from a TAM in use
 constexpr int kMaxTries = 5;
 }  // namespace
 
@@ -90,12 +91,6 @@ void Mark1Controller::State::explore() {
     if (now > ignore_until) ignore_guardian = -1;
   }
 
-  if (mode == RunnerMode::leave) {
-    if (now >= leave_until) set_mode(RunnerMode::explore);
-    else return random_walk();
-  }
-  if (consider_inhibition()) return;
-  if (mode == RunnerMode::inhibited) set_mode(RunnerMode::explore);
   // A runner is using a task right next to us: clear its mouth.
   for (const auto& h : per.heard) {
     if (h.from != Sender::runner || !h.msg.inh || h.msg.id == dev.robot_id) continue;
@@ -103,6 +98,12 @@ void Mark1Controller::State::explore() {
     for (const auto& t : per.tams)
       if (t.colour == c && t.distance_cm < kClearTamCm) return move_vector(t.pos * -1.0, p.speed_cm_s);
   }
+  if (mode == RunnerMode::leave) {
+    if (now >= leave_until) set_mode(RunnerMode::explore);
+    else return random_walk();
+  }
+  if (consider_inhibition()) return;
+  if (mode == RunnerMode::inhibited) set_mode(RunnerMode::explore);
   if (consider_tail_join()) return;
   if (consider_guardians()) return;
   if (consider_unattended_task()) return;
@@ -506,7 +507,18 @@ void Mark1Controller::State::exit_step() {
     exit_aligned = true;
   }
   const double goal = approach_unattended ? p.guardian_exit_cm : 12.0;
-  if (exit_driven_cm >= goal || (now - mode_since > 45.0)) {
+  // A new guardian measures how far out it is with the camera: the TAM's LED
+  // behind it (odometry alone would count the time spent blocked).
+  bool out = exit_driven_cm >= goal;
+  if (approach_unattended) {
+    const hal::Colour c = mark1::colour_from_code(approach_colour);
+    for (const auto& t : per.tams)
+      if (t.colour == c) {
+        out = t.distance_cm >= p.guardian_exit_cm;
+        break;
+      }
+  }
+  if (out || (now - mode_since > kExitTimeoutS)) {
     if (approach_unattended) return become_guardian(feedback.value_or(false));
     if (feedback) {
       ntf_pending = true;
@@ -525,6 +537,7 @@ void Mark1Controller::State::exit_step() {
   // Something in the way (a runner, the guardian): wait for it to clear.
   const double front = std::max({prox[0].value, prox[7].value, 0.5 * prox[1].value, 0.5 * prox[6].value});
   if (front > 0.25 && exit_driven_cm > 10.0) return stop();
+  if (exit_driven_cm > goal + 20.0) return stop();  // camera says not out yet: wait
   const double v = 0.6 * p.speed_cm_s;
   exit_driven_cm += v * dt;
   wl = wr = v;
