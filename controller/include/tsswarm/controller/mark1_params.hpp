@@ -28,10 +28,10 @@ struct Mark1Params {
 
   // Tail (Fig 3.9, 3.10)
   double tail_spacing_tolerance_cm = 5.0;  // the tail corrects its spacing beyond +-
-  double tail_join_timeout_s = 25.0;   // no join for this long -> sweep
-  double tail_sweep_speed_cm_s = 2.0;  // sweep motion speed
-  double tail_sweep_move_s = 1.0;      // sweep: move for ...
-  double tail_sweep_pause_s = 3.0;     // ... then pause for ...
+  double tail_join_timeout_s = 15.0;   // no join for this long -> sweep
+  double tail_sweep_speed_cm_s = 3.0;  // sweep motion speed
+  double tail_sweep_move_s = 2.0;      // sweep: move for ...
+  double tail_sweep_pause_s = 2.0;     // ... then pause for ...
   double t_res_timeout_s = 2.0;        // a runner's T_REQ without T_RES expires
   double guardian_detect_cm = 30.0;    // a tail that sees a guardian this close closes the branch
 
