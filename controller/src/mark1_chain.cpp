@@ -19,6 +19,16 @@ constexpr double kCloseTimeoutS = 10.0;
 constexpr double kDegToRad = mark1::kPi / 180.0;
 }  // namespace
 
+// Links and tails keep out of the space in front of a TAM, so that they never
+// block its opening: a unit push away from any TAM LED nearer than
+// p.chain_tam_clearance_cm (zero vector otherwise).
+V2 Mark1Controller::State::tam_clearance() const {
+  V2 v;
+  for (const auto& t : per.tams)
+    if (t.distance_cm < p.chain_tam_clearance_cm) v = v - t.pos * (1.0 / std::max(t.distance_cm, 1.0));
+  return v;
+}
+
 Message Mark1Controller::State::chain_message() const {
   Message m;
   m.id = dev.robot_id;
@@ -235,6 +245,7 @@ void Mark1Controller::State::link_step() {
       if (std::abs(sx) > 1e-9 || std::abs(sy) > 1e-9) v = v + V2::polar(1.0, std::atan2(sy, sx));
     }
   }
+  v = v + tam_clearance();
   if (v.norm() > 1e-9) move_vector(v, p.link_speed_cm_s);
 }
 
@@ -327,6 +338,8 @@ void Mark1Controller::State::tail_step() {
     out_dir.reset();
     return;
   }
+  const V2 away = tam_clearance();
+  if (away.norm() > 0) v = away;
   if (v.norm() > 1e-9) move_vector(v, moving ? p.tail_sweep_speed_cm_s : p.link_speed_cm_s);
   if (tres_id >= 0) stop();
   out_all = m;

@@ -143,6 +143,7 @@ struct Mark1Controller::State {
   const mark1::Heard* successor() const;
   bool tail_protocol(mark1::Message& m, double dir_bearing, bool offer);
   mark1::Message chain_message() const;
+  mark1::V2 tam_clearance() const;
 
   // motion
   void drive_heading(double heading_rad, double speed_cm_s);
