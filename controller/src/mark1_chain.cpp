@@ -15,7 +15,7 @@ using mark1::V2;
 namespace {
 constexpr double kNtfMemoryS = 20.0;     // one G_NTF per runner and visit
 constexpr double kEchoS = 1.0;           // a guardian echoes an INH this long
-constexpr double kCloseTimeoutS = 10.0;
+constexpr double kCloseTimeoutS = 10.0;   // a handover the guardian does not take is dropped
 constexpr double kDegToRad = mark1::kPi / 180.0;
 }  // namespace
 

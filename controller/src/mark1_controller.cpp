@@ -52,7 +52,7 @@ void validate(const Mark1Params& p) {
   require(p.inhibition_leave_probability >= 0 && p.inhibition_leave_probability <= 1,
           "inhibition_leave_probability must be in [0, 1]");
   require(p.walk_max_turn_steps >= 1, "walk_max_turn_steps must be >= 1");
-  for (double v : {p.follow_distance_cm, p.link_spacing_cm, p.guardian_exit_cm, p.task_entry_cm, p.revolve_radius_cm,
+  for (double v : {p.follow_distance_cm, p.link_spacing_cm, p.guardian_exit_cm, p.task_entry_cm,
                    p.guardian_detect_cm, p.inhibition_range_cm})
     require(v > 0, "distances must be > 0");
   for (double v : {p.link_spacing_tolerance_cm, p.link_alignment_tolerance_deg, p.tail_join_timeout_s,

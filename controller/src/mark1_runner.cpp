@@ -24,10 +24,10 @@ constexpr double kMouthPointCm = 14.0;  // the point in front of the mouth, from
 constexpr double kGiveUpS = 30.0;    // a task we failed to enter is left alone this long
 constexpr double kScanRadiusCm = 17.0;  // circle an unattended TAM's LED at this distance
 constexpr double kJamS = 3.0;        // blocked this long while following -> leave
-constexpr double kJamLeaveS = 6.0;
-constexpr double kClearTamCm = 28.0;
-constexpr double kExitTimeoutS = 120.0;  // give up waiting for the way out        // keep this far from a TAM in use
-constexpr int kMaxTries = 5;
+constexpr double kJamLeaveS = 6.0;        // ... for this long
+constexpr double kClearTamCm = 28.0;       // keep this far from a TAM in use
+constexpr double kExitTimeoutS = 120.0;  // give up waiting for the way out
+constexpr int kMaxTries = 5;              // entry attempts at an unguarded TAM
 }  // namespace
 
 void Mark1Controller::State::start_exit() {

@@ -40,8 +40,7 @@ struct Mark1Params {
   double guardian_exit_cm = 25.0;      // drive straight out of the TAM this far
   double task_entry_cm = 30.0;         // a runner enters a TAM seen this close (camera)
 
-  // Runner around a guardian
-  double revolve_radius_cm = 12.0;     // revolve around the guardian at this distance
+  // Runner around a guardian (it revolves at follow_distance_cm)
   double g_ntf_s = 3.0;                // send G_NTF for this long while revolving
 
   // Inhibition
