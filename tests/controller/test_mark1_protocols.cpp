@@ -27,6 +27,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 struct Rig {
+  Rig() = default;
+  explicit Rig(const tsswarm::controller::Mark1Params& p) : c(r.devices(), p) {}
   FakeRobot r{42, 7};
   Mark1Controller c{r.devices()};
 
@@ -378,7 +380,9 @@ TEST(Mark1Link, AlignmentTowardsTheMeanBearing) {
 }
 
 TEST(Mark1Link, FreezesWhenTheBranchIsEstablished) {
-  Rig g;
+  tsswarm::controller::Mark1Params thesis;
+  thesis.link_close_gaps_when_established = false;  // the thesis's rule
+  Rig g(thesis);
   make_link(g);
   m1::Message est;
   est.id = 50;
@@ -395,6 +399,27 @@ TEST(Mark1Link, FreezesWhenTheBranchIsEstablished) {
   est.brn = 1;
   h.step_with({packet(est, 26, 0)}, {{Colour::yellow, 26.0, 0.0}, {Colour::cyan, 15.0, kPi}});
   EXPECT_FALSE(h.c.established());
+}
+
+TEST(Mark1Link, EstablishedLinkOnlyClosesGapsByDefault) {
+  Rig g;
+  make_link(g);
+  m1::Message est;
+  est.id = 50;
+  est.brn = 0;
+  est.link_no = 2;
+  est.est = true;
+  // A gap: closed.
+  g.step_with({packet(est, 26, 0)}, {{Colour::yellow, 26.0, 0.0}, {Colour::cyan, 15.0, kPi}});
+  ASSERT_TRUE(g.c.established());
+  EXPECT_GT(forward(g), 0.0);
+  // Too close: not widened.
+  g.step_with({}, {{Colour::yellow, 8.0, 0.0}, {Colour::cyan, 15.0, kPi}});
+  EXPECT_EQ(forward(g), 0.0);
+  EXPECT_EQ(turning(g), 0.0);
+  // Bent: no alignment once established.
+  g.step_with({}, {{Colour::yellow, 15.0, kPi / 2}, {Colour::cyan, 15.0, kPi}});
+  EXPECT_EQ(turning(g), 0.0);
 }
 
 // The runner's decision at a guardian, for every CND / CONF / CNT case.
