@@ -230,12 +230,25 @@ void Mark1Controller::State::link_step() {
   if (!a) return;
   const double target = p.link_spacing_cm, tol = p.link_spacing_tolerance_cm;
   V2 v;
-  // Distance adjustment: along the neighbour farthest from the target spacing.
+  // Distance adjustment (Fig 3.7): along the neighbour farthest from the
+  // target spacing, towards it if too far, away if too close. Our addition:
+  // when both neighbours are outside the tolerance on the same side (the
+  // chain is compressed or stretched here), both pulls are added, so that a
+  // compressed stretch of chain relaxes instead of shuttling between its two
+  // neighbours.
+  const auto pull = [&](const mark1::Seen* n) {
+    const double e = n->distance_cm - target;
+    if (std::abs(e) <= tol || (est && e < 0)) return V2{};
+    return n->pos * ((e > 0 ? 1.0 : -1.0) / std::max(n->distance_cm, 1.0));
+  };
   const mark1::Seen* far = a;
   if (b && std::abs(b->distance_cm - target) > std::abs(a->distance_cm - target)) far = b;
-  const double err = far->distance_cm - target;
-  if (std::abs(err) > tol && (!est || err > 0))
-    v = v + far->pos * ((err > 0 ? 1.0 : -1.0) / std::max(far->distance_cm, 1.0));
+  v = v + pull(far);
+  if (b) {
+    const mark1::Seen* other = far == a ? b : a;
+    const double e_far = far->distance_cm - target, e_other = other->distance_cm - target;
+    if (std::abs(e_other) > tol && (e_far > 0) == (e_other > 0)) v = v + pull(other);
+  }
   // Alignment: towards the circular mean of the two bearings.
   if (b && !est) {
     const double dev_from_straight = mark1::kPi - std::abs(mark1::wrap_pi(a->angle_rad - b->angle_rad));
