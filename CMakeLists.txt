@@ -53,6 +53,7 @@ endif()
 add_subdirectory(protocol)
 add_subdirectory(hal)
 add_subdirectory(controller)
+add_subdirectory(experiment)
 add_subdirectory(sim-hal)
 # Firmware: only the portable logic is built here (host compiler, unit-tested
 # with GoogleTest); the images are built by the firmware's own toolchains.

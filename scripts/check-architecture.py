@@ -10,7 +10,11 @@ see. Registered with ctest as unit.architecture.include_rules
 
 Rules, per folder:
   hal/                 C++ standard headers and tsswarm/hal/ only.
-  controller/          C++ standard headers, tsswarm/hal/, tsswarm/controller/.
+  controller/          C++ standard headers, tsswarm/hal/, tsswarm/protocol/
+                       (the shared wire headers), tsswarm/controller/.
+  experiment/          C++ standard headers, tsswarm/hal/, tsswarm/protocol/,
+                       tsswarm/experiment/ (the TAM experiment layer knows no
+                       world: neither the simulator nor an app).
   sim-hal/             anything but tsswarm/controller/, tsswarm/runtime/,
                        tsswarm/app/ (it implements hal; apps compose).
   runtime/linux-board/ anything but tsswarm/sim/ and tsswarm/app/ (its robot
@@ -20,9 +24,10 @@ Rules, per folder:
                        header other than tsswarm/protocol/.
 A quoted include that climbs out of its folder ("../") is refused everywhere.
 
-Determinism (docs/architecture.md): hal/, controller/, sim-hal/ and protocol/
-must not read a wall clock or an entropy source; time comes from the injected
-StepClock and randomness from the seeded per-robot streams.
+Determinism (docs/architecture.md): hal/, controller/, experiment/, sim-hal/
+and protocol/ must not read a wall clock or an entropy source; time comes from
+the injected StepClock (experiment/: the time passed with each event) and
+randomness from the seeded per-robot streams.
 
 --expect-marked checks the checker: it passes iff the lines reported are
 exactly the lines carrying a `// violation` or `/* violation` comment
@@ -80,11 +85,21 @@ def rule_hal(inc: str, angled: bool) -> str | None:
 
 
 def rule_controller(inc: str, angled: bool) -> str | None:
-    if inc.startswith(("tsswarm/hal/", "tsswarm/controller/")):
+    if inc.startswith(("tsswarm/hal/", "tsswarm/protocol/", "tsswarm/controller/")):
         return None
     if angled and (is_cxx_std(inc) or inc in C_STD_HEADERS):
         return None
-    return "controller/ may include only C++ standard headers, tsswarm/hal/ and tsswarm/controller/"
+    return ("controller/ may include only C++ standard headers, tsswarm/hal/, tsswarm/protocol/ "
+            "and tsswarm/controller/")
+
+
+def rule_experiment(inc: str, angled: bool) -> str | None:
+    if inc.startswith(("tsswarm/hal/", "tsswarm/protocol/", "tsswarm/experiment/")):
+        return None
+    if angled and (is_cxx_std(inc) or inc in C_STD_HEADERS):
+        return None
+    return ("experiment/ may include only C++ standard headers, tsswarm/hal/, tsswarm/protocol/ "
+            "and tsswarm/experiment/")
 
 
 def forbid(*prefixes: str, layer: str):
@@ -118,6 +133,7 @@ def rule_firmware(inc: str, angled: bool) -> str | None:
 LAYERS = [
     ("hal", rule_hal, True),
     ("controller", rule_controller, True),
+    ("experiment", rule_experiment, True),
     ("sim-hal", forbid("tsswarm/controller/", "tsswarm/runtime/", "tsswarm/app/", layer="sim-hal/"), True),
     ("runtime/linux-board", forbid("tsswarm/sim/", "tsswarm/app/", layer="runtime/linux-board/"), False),
     ("protocol", rule_protocol, True),

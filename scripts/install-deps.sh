@@ -26,6 +26,8 @@ host_pkgs=(
   libeigen3-dev libopencv-dev libi2c-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   valgrind python3
+  # scripts/plot-results.py (docs/batches.md); Debian's python3 has it
+  python3-matplotlib
   # the 16-bit firmware checks (docs/firmware-toolchains.md): avr-gcc + simavr
   # for the mcu-avr preset, clang for the msp430 syntax check of the dsPIC
   # hardware layers (a host ctest)

@@ -5,8 +5,10 @@ add_subdirectory(architecture)
 add_subdirectory(hal)
 add_subdirectory(sim)
 add_subdirectory(controller)
+add_subdirectory(experiment)
 if(TSSWARM_BUILD_TOOLS)
   add_subdirectory(apps)
+  add_subdirectory(scripts)  # scripts/plot-results.py, which plots the tool's batch results
 endif()
 # Firmware logic, host tools and the msp430 syntax check of the dsPIC
 # firmware (docs/firmware-toolchains.md): host builds only.

@@ -84,6 +84,9 @@ int Mark1Controller::link_number() const { return s_->link_no; }
 bool Mark1Controller::established() const { return s_->role == Role::guardian ? s_->g_est : s_->est; }
 bool Mark1Controller::chain_complete() const { return s_->complete; }
 bool Mark1Controller::acting_as_tail() const { return s_->g_tail; }
+hal::Colour Mark1Controller::task_colour() const {
+  return s_->role == Role::guardian ? mark1::colour_from_code(s_->colour) : hal::Colour::off;
+}
 
 // ---------------------------------------------------------------- the step
 

@@ -1,7 +1,7 @@
 # Layering rules of docs/architecture.md, checked on the sources themselves
 # (no compilation): scripts/check-architecture.py reads the #include lines of
-# hal/, controller/, sim-hal/, runtime/linux-board/, protocol/ and firmware/
-# and the clock/entropy calls of the deterministic layers. It runs on the host
+# hal/, controller/, experiment/, sim-hal/, runtime/linux-board/, protocol/ and
+# firmware/ and the clock/entropy calls of the deterministic layers. It runs on the host
 # in every preset, the cross build included (python3 is a host program, so
 # ctest never hands it to the emulator).
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)

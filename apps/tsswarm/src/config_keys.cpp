@@ -75,12 +75,23 @@ const std::array kKeys = {
             TSSWARM_FIELD(double, walk.avoid_threshold)},
     KeySpec{"controller.led", KeyKind::colour, KeyCheck::none, TSSWARM_FIELD(hal::Colour, walk.led)},
     KeySpec{"controller.broadcast", KeyKind::boolean, KeyCheck::none, TSSWARM_FIELD(bool, walk.broadcast)},
+
+    // [mark1]: the Mark I controller's tuning keys (controller::Mark1Params,
+    // field Experiment::mark1) go here, with "mark1" added to kTables. Not
+    // Mark1Params::tasks: the runner sets it to the number of TAMs.
+
+    KeySpec{"experiment.variant", KeyKind::text, KeyCheck::experiment_variant,
+            TSSWARM_FIELD(std::string, experiment_variant)},
+    KeySpec{"experiment.task_duration_s", KeyKind::real, KeyCheck::duration,
+            TSSWARM_FIELD(double, sequencing.task_duration_s)},
+    KeySpec{"experiment.target_sequences", KeyKind::integer, KeyCheck::target_sequences,
+            TSSWARM_FIELD(int, sequencing.target_sequences)},
 };
 
 #undef TSSWARM_FIELD
 
-constexpr std::array<std::string_view, 8> kTables = {"arena", "tam",       "swarm",  "rab",
-                                                     "camera", "proximity", "ground", "controller"};
+constexpr std::array<std::string_view, 9> kTables = {"arena",     "tam",    "swarm",      "rab",       "camera",
+                                                     "proximity", "ground", "controller", "experiment"};
 constexpr std::array<std::string_view, 4> kPatchKeys = {"x_m", "y_m", "radius_m", "reflectance"};
 
 std::string format_number(double v) {
@@ -116,9 +127,15 @@ std::string check_number(KeyCheck c, double v) {
       if (v < 1 || v > kMaxTurnSteps)
         return "must be between 1 and " + std::to_string(kMaxTurnSteps) + " steps (got " + format_number(v) + ")";
       return "";
+    case KeyCheck::target_sequences:
+      if (v < 1 || v > kMaxTargetSequences)
+        return "must be between 1 and " + std::to_string(kMaxTargetSequences) + " sequences (got " +
+               format_number(v) + ")";
+      return "";
     case KeyCheck::none:
     case KeyCheck::name:
     case KeyCheck::controller_type:
+    case KeyCheck::experiment_variant:
       return "";
   }
   return "";
@@ -134,8 +151,10 @@ std::string check_text(KeyCheck c, const std::string& s) {
       if (!ok) return "may only hold letters, digits, '_', '-' and '.', as it names the output files (got \"" + s + "\")";
     }
   }
-  if (c == KeyCheck::controller_type && s != "random_walk")
-    return "unknown controller \"" + s + "\" (known: \"random_walk\")";
+  if (c == KeyCheck::controller_type && s != "random_walk" && s != "mark1")
+    return "unknown controller \"" + s + "\" (known: \"random_walk\", \"mark1\")";
+  if (c == KeyCheck::experiment_variant && s != "none" && s != "mark1")
+    return "unknown experiment variant \"" + s + "\" (known: \"none\", \"mark1\")";
   return "";
 }
 

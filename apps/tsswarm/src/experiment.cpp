@@ -13,6 +13,10 @@ std::uint64_t step_count(const Experiment& e) {
   return steps < 1 ? 1 : static_cast<std::uint64_t>(steps);
 }
 
+int tam_count(const Experiment& e) {
+  return e.world.arena.tams < 0 ? e.world.arena.sides / 2 : e.world.arena.tams;
+}
+
 namespace {
 std::filesystem::path default_output(const Experiment& e, const char* ext) {
   return e.output.dir / (e.name + "-seed" + std::to_string(e.world.seed) + ext);

@@ -9,6 +9,7 @@
 
 #include "toml_value.hpp"
 #include "tsswarm/app/config_keys.hpp"
+#include "tsswarm/experiment/task_draw.hpp"
 
 namespace tsswarm::app {
 
@@ -207,12 +208,48 @@ ExperimentError locate(const Experiment& e, const sim::ConfigError& err) {
   return {source, key, msg};
 }
 
+namespace {
+
+// The keys that only make sense together: the TAM experiment, the number of
+// TAMs, the TAM colours and the controller.
+void validate_tam_experiment(const Experiment& e) {
+  const auto fail = [&e](const std::string& key, const std::string& msg) {
+    throw locate(e, sim::ConfigError(key, msg));
+  };
+  const std::string& variant = e.experiment_variant;
+  if (e.controller_type == "mark1" && variant != "mark1")
+    fail("controller.type",
+         "\"mark1\" needs experiment.variant = \"mark1\": the robots learn the sequence from the TAMs' feedback "
+         "(experiment.variant is \"" + variant + "\")");
+  if (variant != "mark1") return;
+  const int m = tam_count(e);
+  const std::string got = std::to_string(m) + " TAM" + (m == 1 ? "" : "s") +
+                          (e.world.arena.tams < 0 ? " (-1 = sides / 2)" : "");
+  if (m < kMinSequencingTasks || m > kMaxSequencingTasks)
+    fail("arena.tams", "experiment.variant = \"mark1\" sequences " + std::to_string(kMinSequencingTasks) + " to " +
+                           std::to_string(kMaxSequencingTasks) + " tasks, one per TAM; got " + got);
+  if (m > experiment::kMaxTasks) {
+    std::string names;
+    for (const auto c : experiment::kTaskColours) names += (names.empty() ? "" : ", ") + std::string(hal::colour_name(c));
+    fail("arena.tams", "experiment.variant = \"mark1\" gives each TAM its own task colour and there are only " +
+                           std::to_string(experiment::kMaxTasks) + " (" + names + "): at most " +
+                           std::to_string(experiment::kMaxTasks) + " TAMs for now; got " + got);
+  }
+  if (!e.world.tam_colours.empty())
+    fail("tam_colours",
+         "must be left empty with experiment.variant = \"mark1\": the experiment draws the TAMs' colours from "
+         "the seed");
+}
+
+}  // namespace
+
 void validate_experiment(const Experiment& e) {
   try {
     sim::validate(e.world);
   } catch (const sim::ConfigError& err) {
     throw locate(e, err);
   }
+  validate_tam_experiment(e);
 }
 
 std::unique_ptr<sim::World> build_world(const Experiment& e) {

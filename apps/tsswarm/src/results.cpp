@@ -18,7 +18,42 @@ std::string hash_hex(std::uint64_t h) {
   return buf;
 }
 
-nlohmann::json results_json(const Experiment& e, const sim::World& w, double wall_s) {
+nlohmann::json task_sequencing_json(const TaskSequencingReport& r) {
+  using nlohmann::json;
+  const auto opt = [](const auto& v) { return v ? json(*v) : json(nullptr); };
+  json hidden = json::array();
+  for (const auto c : r.hidden_sequence) hidden.push_back(std::string(hal::colour_name(c)));
+  json inv = nullptr;
+  if (r.invariants)
+    inv = {{"steps_checked", r.invariants->steps_checked},
+           {"two_tails_steps", r.invariants->two_tails_steps},
+           {"two_guardians_steps", r.invariants->two_guardians_steps},
+           {"contradicting_steps", r.invariants->contradicting_steps},
+           {"ok", r.invariants->ok()},
+           {"first_violation", r.invariants->first_violation.empty() ? json(nullptr)
+                                                                     : json(r.invariants->first_violation)}};
+  return {{"variant", r.variant},
+          {"m", r.m},
+          {"hidden_sequence", std::move(hidden)},
+          {"sequences", r.sequences()},
+          {"sequence_times_s", r.sequence_times_s},
+          {"time_to_1_s", opt(r.time_to(1))},
+          {"time_to_5_s", opt(r.time_to(5))},
+          {"time_to_10_s", opt(r.time_to(10))},
+          {"target_sequences", r.target_sequences},
+          {"task_duration_s", r.task_duration_s},
+          {"tasks_right", r.tasks_right},
+          {"tasks_wrong", r.tasks_wrong},
+          {"tasks_abandoned", r.tasks_abandoned},
+          {"success", r.success},
+          {"chain_complete_s", opt(r.chain_complete_s)},
+          {"chain_members", opt(r.chain_members)},
+          {"failure_cause", opt(r.failure_cause)},
+          {"invariants", std::move(inv)}};
+}
+
+nlohmann::json results_json(const Experiment& e, const sim::World& w, double wall_s,
+                            const std::optional<TaskSequencingReport>& sequencing) {
   using nlohmann::json;
   const auto steps = w.steps_done();
   const int robots = w.robot_count();
@@ -81,6 +116,7 @@ nlohmann::json results_json(const Experiment& e, const sim::World& w, double wal
                     {"mouth_m", {body.mouth.x, body.mouth.y}}});
   }
   j["tams"] = std::move(tams);
+  if (sequencing) j["task_sequencing"] = task_sequencing_json(*sequencing);
   j["state_hash"] = hash_hex(w.state_hash());
   return j;
 }
@@ -118,7 +154,23 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
     out << " " << t["tam"].get<int>() << "=" << t["colour"].get<std::string>();
     if (!t["occupant"].is_null()) out << "(robot " << t["occupant"].get<int>() << ")";
   }
-  out << "\n  state hash " << r["state_hash"].get<std::string>() << "\n";
+  out << "\n";
+  if (const auto it = r.find("task_sequencing"); it != r.end() && it->is_object()) {
+    const auto& ts = *it;
+    out << "  task sequencing (" << ts["variant"].get<std::string>() << ", m = " << ts["m"].get<int>()
+        << "): hidden sequence";
+    const char* sep = " ";
+    for (const auto& c : ts["hidden_sequence"]) {
+      out << sep << c.get<std::string>();
+      sep = " -> ";
+    }
+    out << "\n    " << ts["sequences"].get<int>() << " of " << ts["target_sequences"].get<int>()
+        << " correct sequences (" << (ts["success"].get<bool>() ? "success" : "target not reached") << "); 1st "
+        << num(ts["time_to_1_s"], "%.1f s") << ", 5th " << num(ts["time_to_5_s"], "%.1f s") << ", 10th "
+        << num(ts["time_to_10_s"], "%.1f s") << "; tasks " << ts["tasks_right"].get<int>() << " right, "
+        << ts["tasks_wrong"].get<int>() << " wrong, " << ts["tasks_abandoned"].get<int>() << " abandoned\n";
+  }
+  out << "  state hash " << r["state_hash"].get<std::string>() << "\n";
 }
 
 }  // namespace tsswarm::app

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "tsswarm/controller/mark1_params.hpp"
+#include "tsswarm/hal/colour.hpp"
 #include "tsswarm/hal/robot_devices.hpp"
 
 namespace tsswarm::controller {
@@ -47,6 +48,7 @@ class Mark1Controller final : public hal::Controller {
   bool established() const;  // link: frozen; guardian: a branch reached it
   bool chain_complete() const;  // guardian: closed the last branch (BRN = m - 1)
   bool acting_as_tail() const;  // guardian acting as the tail of a new branch
+  hal::Colour task_colour() const;  // guardian: colour of the guarded task (off otherwise)
 
   struct State;  // the whole state machine (mark1_state.hpp)
 

@@ -30,11 +30,14 @@ enum class KeyCheck {
   non_negative,    // >= 0
   turn_steps,      // 1 .. kMaxTurnSteps
   name,            // usable in a file name: [A-Za-z0-9._-], 1..100 chars, no leading '.'
-  controller_type  // "random_walk"
+  controller_type,  // "random_walk", "mark1"
+  experiment_variant,  // "none", "mark1"
+  target_sequences     // 1 .. kMaxTargetSequences
 };
 
 inline constexpr double kMaxDurationS = 1e8;
 inline constexpr int kMaxTurnSteps = 1000000;
+inline constexpr int kMaxTargetSequences = 1000000;
 
 // A value as a key holds it.
 using KeyValue = std::variant<bool, std::int64_t, double, std::string, hal::Colour, std::vector<hal::Colour>>;

@@ -7,7 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "tsswarm/controller/mark1_params.hpp"
 #include "tsswarm/controller/random_walk.hpp"
+#include "tsswarm/experiment/sequencing_params.hpp"
 #include "tsswarm/sim/world_config.hpp"
 
 namespace tsswarm::app {
@@ -21,9 +23,16 @@ struct OutputOptions {
 
 struct Experiment {
   sim::WorldConfig world;
-  double duration_s = 60.0;  // simulated time, s
-  std::string controller_type = "random_walk";
+  double duration_s = 60.0;  // simulated time, s; the time cap of a TAM experiment
+  std::string controller_type = "random_walk";  // "random_walk" or "mark1"
   controller::RandomWalkParams walk;
+  // The Mark I controller's tuning (the [mark1] table, whose keys come with
+  // the controller). `tasks` is not a key: the runner sets it to the number
+  // of TAMs.
+  controller::Mark1Params mark1;
+  // The [experiment] table: the TAM experiment run alongside the robots.
+  std::string experiment_variant = "none";  // "none" (TAMs only show their colours) or "mark1"
+  experiment::SequencingParams sequencing;  // task_duration_s, target_sequences
   std::string name = "experiment";
   OutputOptions output;
 
@@ -38,6 +47,9 @@ struct Experiment {
 
 // Number of 100 ms steps the experiment runs (duration rounded up to a step).
 std::uint64_t step_count(const Experiment& e);
+// The number of TAMs the world gets (arena.tams, -1 resolved to sides / 2):
+// the number of tasks m of a task-sequencing experiment.
+int tam_count(const Experiment& e);
 // The output paths after applying the defaults.
 std::filesystem::path snapshot_path(const Experiment& e);
 std::filesystem::path results_path(const Experiment& e);

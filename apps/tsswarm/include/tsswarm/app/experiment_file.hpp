@@ -22,8 +22,16 @@ Experiment parse_experiment_file(const std::filesystem::path& path);
 Experiment parse_experiment_text(std::string_view toml_text, const std::string& source_name);
 
 // Runs sim::validate on the world configuration; a ConfigError comes back as
-// an ExperimentError located where its key was set.
+// an ExperimentError located where its key was set. Then checks the keys that
+// go together: controller.type = "mark1" needs experiment.variant = "mark1",
+// which needs kMinSequencingTasks..kMaxSequencingTasks TAMs (and at most one
+// per task colour) and no tam_colours (the experiment draws them).
 void validate_experiment(const Experiment& e);
+
+// The number of tasks m a task-sequencing experiment accepts (thesis: 3 or
+// 4; the Mark I message fields allow up to 7).
+inline constexpr int kMinSequencingTasks = 3;
+inline constexpr int kMaxSequencingTasks = 7;
 
 // Builds the world (the robots are placed here: too many for the arena is an
 // ExperimentError on swarm.robots).

@@ -1,0 +1,18 @@
+#pragma once
+// The experiment's side of a booth's dialogue: a TamBooth asks its judge what
+// to tell a robot that has just completed the task (RIGHT / WRONG in Mark I,
+// DONE or the verdict on the whole sequence in Mark II).
+#include <cstdint>
+
+namespace tsswarm::experiment {
+
+class TaskJudge {
+ public:
+  virtual ~TaskJudge() = default;
+  // Robot `robot_id` has stayed in TAM `tam` for the whole task duration and
+  // so performed the task at time `t_s`. Returns the byte the booth repeats
+  // to it until it leaves (a TAM_ROBOT_* value of protocol/tam_robot.h).
+  virtual std::uint8_t task_completed(int tam, std::uint8_t robot_id, double t_s) = 0;
+};
+
+}  // namespace tsswarm::experiment
