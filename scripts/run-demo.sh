@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# The project's main command (README): a simulated swarm of e-pucks doing a
-# random walk with obstacle avoidance in the hexagonal arena with three TAMs.
-# Installs the host dependencies (scripts/install-deps.sh --host), configures
-# and builds the `host` preset (only the tsswarm tool), then runs
-#   build/host/apps/tsswarm/tsswarm run experiments/random-walk.toml [ARGS...]
-# which prints a summary and writes the results JSON and an overhead PNG.
+# The project's main command (README): one simulated TS-Swarm Mark I_3 run,
+# 20 e-pucks in the hexagon of side 0.9 m with three TAMs, cap 2,400 s, the
+# realistic sensor models. Installs the host dependencies
+# (scripts/install-deps.sh --host), configures and builds the `host` preset
+# (only the tsswarm tool), then runs
+#   build/host/apps/tsswarm/tsswarm run experiments/mark1-3.toml [ARGS...]
+# which prints the times of the chain and of the 1st, 5th and 10th correct
+# sequences and writes the results JSON and a PNG snapshot of the chain.
 #
 #   scripts/run-demo.sh                                  # the experiment as written
-#   scripts/run-demo.sh --seed 7 --robots 30 --duration 600 --out results/demo
+#   scripts/run-demo.sh --seed 7 --robots 24 --out results/demo
 #   scripts/run-demo.sh experiments/other.toml --seed 3  # another experiment file
 # Every argument is passed to `tsswarm run` (see `tsswarm run --help`); a first
 # argument ending in .toml replaces the experiment file.
@@ -17,13 +19,13 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
-experiment=experiments/random-walk.toml
+experiment=experiments/mark1-3.toml
 if [ $# -gt 0 ] && [[ "$1" == *.toml ]]; then
   experiment=$1
   shift
 fi
 case "${1:-}" in
-  -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
 esac
 
 if [ "${TSSWARM_NO_DEPS:-0}" != 1 ]; then

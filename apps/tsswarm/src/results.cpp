@@ -169,6 +169,17 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
         << num(ts["time_to_1_s"], "%.1f s") << ", 5th " << num(ts["time_to_5_s"], "%.1f s") << ", 10th "
         << num(ts["time_to_10_s"], "%.1f s") << "; tasks " << ts["tasks_right"].get<int>() << " right, "
         << ts["tasks_wrong"].get<int>() << " wrong, " << ts["tasks_abandoned"].get<int>() << " abandoned\n";
+    if (ts.contains("chain_members") && !ts["chain_members"].is_null()) {
+      out << "    " << (ts["chain_complete_s"].is_number() ? "chain complete " + num(ts["chain_complete_s"], "at %.1f s")
+                                                          : std::string("chain not complete"))
+          << "; " << ts["chain_members"].get<int>()
+          << " chain members at the end";
+      if (ts.contains("invariants") && ts["invariants"].is_object())
+        out << "; invariants " << (ts["invariants"]["ok"].get<bool>() ? "held at every step" : "VIOLATED");
+      out << "\n";
+    }
+    if (ts.contains("failure_cause") && ts["failure_cause"].is_string())
+      out << "    failed: " << ts["failure_cause"].get<std::string>() << "\n";
   }
   out << "  state hash " << r["state_hash"].get<std::string>() << "\n";
 }
