@@ -38,3 +38,9 @@ tsswarm_add_test(NAME test_app_tams LABEL component
   SOURCES test_sim_tam_binding.cpp test_run_mark1.cpp
   LIBS tsswarm_app)
 target_compile_definitions(test_app_tams PRIVATE TSSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whole Mark I runs with the chain monitor (docs/controller-mark1.md).
+tsswarm_add_test(NAME test_app_scenario LABEL scenario
+  SOURCES test_mark1_scenario.cpp
+  LIBS tsswarm_app)
+target_compile_definitions(test_app_scenario PRIVATE TSSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
