@@ -77,8 +77,34 @@ const std::array kKeys = {
     KeySpec{"controller.broadcast", KeyKind::boolean, KeyCheck::none, TSSWARM_FIELD(bool, walk.broadcast)},
 
     // [mark1]: the Mark I controller's tuning keys (controller::Mark1Params,
-    // field Experiment::mark1) go here, with "mark1" added to kTables. Not
-    // Mark1Params::tasks: the runner sets it to the number of TAMs.
+    // docs/controller-mark1.md). Not Mark1Params::tasks: the runner sets it
+    // to the number of TAMs. The controller checks the values again.
+    KeySpec{"mark1.speed_cm_s", KeyKind::real, KeyCheck::wheel_speed, TSSWARM_FIELD(double, mark1.speed_cm_s)},
+    KeySpec{"mark1.turn_speed_cm_s", KeyKind::real, KeyCheck::turn_speed, TSSWARM_FIELD(double, mark1.turn_speed_cm_s)},
+    KeySpec{"mark1.walk_turn_probability", KeyKind::real, KeyCheck::probability, TSSWARM_FIELD(double, mark1.walk_turn_probability)},
+    KeySpec{"mark1.walk_max_turn_steps", KeyKind::integer, KeyCheck::turn_steps, TSSWARM_FIELD(int, mark1.walk_max_turn_steps)},
+    KeySpec{"mark1.avoid_threshold", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.avoid_threshold)},
+    KeySpec{"mark1.follow_distance_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.follow_distance_cm)},
+    KeySpec{"mark1.follow_gain", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.follow_gain)},
+    KeySpec{"mark1.link_spacing_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.link_spacing_cm)},
+    KeySpec{"mark1.link_spacing_tolerance_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.link_spacing_tolerance_cm)},
+    KeySpec{"mark1.link_alignment_tolerance_deg", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.link_alignment_tolerance_deg)},
+    KeySpec{"mark1.link_speed_cm_s", KeyKind::real, KeyCheck::turn_speed, TSSWARM_FIELD(double, mark1.link_speed_cm_s)},
+    KeySpec{"mark1.link_close_gaps_when_established", KeyKind::boolean, KeyCheck::none, TSSWARM_FIELD(bool, mark1.link_close_gaps_when_established)},
+    KeySpec{"mark1.chain_tam_clearance_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.chain_tam_clearance_cm)},
+    KeySpec{"mark1.tail_spacing_tolerance_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.tail_spacing_tolerance_cm)},
+    KeySpec{"mark1.tail_join_timeout_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.tail_join_timeout_s)},
+    KeySpec{"mark1.tail_sweep_speed_cm_s", KeyKind::real, KeyCheck::turn_speed, TSSWARM_FIELD(double, mark1.tail_sweep_speed_cm_s)},
+    KeySpec{"mark1.tail_sweep_move_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.tail_sweep_move_s)},
+    KeySpec{"mark1.tail_sweep_pause_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.tail_sweep_pause_s)},
+    KeySpec{"mark1.t_res_timeout_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.t_res_timeout_s)},
+    KeySpec{"mark1.guardian_detect_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.guardian_detect_cm)},
+    KeySpec{"mark1.guardian_exit_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.guardian_exit_cm)},
+    KeySpec{"mark1.task_entry_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.task_entry_cm)},
+    KeySpec{"mark1.g_ntf_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.g_ntf_s)},
+    KeySpec{"mark1.inhibition_leave_probability", KeyKind::real, KeyCheck::probability, TSSWARM_FIELD(double, mark1.inhibition_leave_probability)},
+    KeySpec{"mark1.inhibition_timeout_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.inhibition_timeout_s)},
+    KeySpec{"mark1.inhibition_range_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.inhibition_range_cm)},
 
     KeySpec{"experiment.variant", KeyKind::text, KeyCheck::experiment_variant,
             TSSWARM_FIELD(std::string, experiment_variant)},
@@ -90,8 +116,8 @@ const std::array kKeys = {
 
 #undef TSSWARM_FIELD
 
-constexpr std::array<std::string_view, 9> kTables = {"arena",     "tam",    "swarm",      "rab",       "camera",
-                                                     "proximity", "ground", "controller", "experiment"};
+constexpr std::array<std::string_view, 10> kTables = {"arena",     "tam",    "swarm",      "rab",        "camera",
+                                                      "proximity", "ground", "controller", "experiment", "mark1"};
 constexpr std::array<std::string_view, 4> kPatchKeys = {"x_m", "y_m", "radius_m", "reflectance"};
 
 std::string format_number(double v) {
