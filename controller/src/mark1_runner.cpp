@@ -329,6 +329,14 @@ void Mark1Controller::State::approach_step() {
   }
   tam_seen_t = now;
   if (approach_unattended) {
+    // Someone else got there first: the task has a guardian now, or another
+    // runner is taking it (the lower ID keeps it, so exactly one goes on).
+    for (const auto& h : per.heard) {
+      if (h.msg.colour != approach_colour) continue;
+      const bool guarded = h.from == Sender::guardian;
+      const bool rival = h.from == Sender::runner && h.msg.inh && h.msg.id < dev.robot_id;
+      if (guarded || rival) return give_up();
+    }
     if (!unattended_entry(*tam)) give_up();
     return;
   }

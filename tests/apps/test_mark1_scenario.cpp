@@ -36,10 +36,11 @@ void expect_invariants(const TaskSequencingReport& r, double cap_s) {
   EXPECT_EQ(inv.contradicting_steps, 0) << inv.first_violation;
 }
 
-// Seed 1 of experiments/mark1-3.toml (the README's main job): the chain is
-// built and the swarm completes correct sequences; all 10 within the cap.
+// Seed 2, the default of experiments/mark1-3.toml (the README's main job):
+// the chain is built and the swarm completes correct sequences; all 10
+// within the cap.
 TEST(Mark1Scenario, FixedSeedBuildsTheChainAndCompletesSequences) {
-  const auto r = run_mark1_3(1, 0.05, 2400);
+  const auto r = run_mark1_3(2, 0.05, 2400);
   ASSERT_TRUE(r.chain_complete_s.has_value()) << r.failure_cause.value_or("");
   EXPECT_GT(*r.chain_complete_s, 0.0);
   ASSERT_GE(r.sequences(), 1) << r.failure_cause.value_or("");
@@ -58,7 +59,7 @@ TEST(Mark1Scenario, FixedSeedBuildsTheChainAndCompletesSequences) {
 // tail per branch, one guardian per task and no confident guardian that
 // contradicts the hidden sequence, at every step.
 TEST(Mark1Scenario, InvariantsHoldAtEveryStepOfLongRuns) {
-  for (const std::uint64_t seed : {2u, 3u}) {
+  for (const std::uint64_t seed : {1u, 3u}) {
     SCOPED_TRACE(seed);
     const auto r = run_mark1_3(seed, 0.20, 2400);
     expect_invariants(r, 2400);
