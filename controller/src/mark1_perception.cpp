@@ -13,10 +13,6 @@ constexpr double kClusterCm = 4.5;
 // this well (RAB bearing noise is ~0.1 rad).
 constexpr double kMatchRad = 0.45;
 
-bool is_role_colour(hal::Colour c) {
-  return c == hal::Colour::cyan || c == hal::Colour::yellow || c == hal::Colour::magenta;
-}
-
 hal::Colour role_colour(Sender s) {
   switch (s) {
     case Sender::guardian: return hal::Colour::cyan;
@@ -46,7 +42,7 @@ void Perception::update(std::span<const hal::RabPacket> packets, std::span<const
   for (const auto& b : blobs) {
     if (!(b.distance_cm >= 0) || !std::isfinite(b.angle_rad)) continue;
     const V2 p = V2::polar(b.distance_cm, b.angle_rad);
-    if (!is_role_colour(b.colour)) {
+    if (!is_chain_colour(b.colour)) {
       if (b.colour != hal::Colour::off) tams.push_back({b.colour, p, b.distance_cm, b.angle_rad, -1});
       continue;
     }

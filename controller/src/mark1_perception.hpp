@@ -68,7 +68,7 @@ struct Perception {
   // The nearest camera robot of `colour` within `tolerance_cm` of `pos`.
   const Seen* seen_near(V2 pos, hal::Colour colour, double tolerance_cm) const;
   // Chain members (cyan, yellow, magenta robots) seen by the camera.
-  bool is_chain_colour(hal::Colour c) const {
+  static bool is_chain_colour(hal::Colour c) {
     return c == hal::Colour::cyan || c == hal::Colour::yellow || c == hal::Colour::magenta;
   }
 };

@@ -31,11 +31,25 @@ constexpr int kMaxTries = 5;              // entry attempts at an unguarded TAM
 }  // namespace
 
 void Mark1Controller::State::start_exit() {
-  exit_turned_rad = 0;
   exit_driven_cm = 0;
-  exit_best_score = 1e9;
-  exit_best_rad = 0;
   exit_aligned = false;
+}
+
+// Starts driving into the TAM of colour `code`: guided by guardian `guardian`,
+// or (guardian < 0) an unattended one that we will guard.
+void Mark1Controller::State::start_approach(std::uint8_t code, int guardian) {
+  approach_unattended = guardian < 0;
+  approach_guardian = guardian;
+  approach_colour = code;
+  tam_seen_t = now;
+  scan_since = now;
+  scan_phase = 0;
+  approach_tries = 0;
+  backoff_until = 0;
+  axis_known = false;
+  feedback.reset();
+  set_mode(RunnerMode::approach);
+  approach_step();
 }
 
 void Mark1Controller::State::set_mode(RunnerMode m) {
@@ -176,20 +190,7 @@ bool Mark1Controller::State::consider_guardians() {
     const hal::Colour c = mark1::colour_from_code(h.msg.colour);
     for (const auto& t : per.tams)
       if (t.colour == c && t.distance_cm < 60.0) {
-        approach_unattended = false;
-        approach_guardian = h.msg.id;
-        approach_colour = h.msg.colour;
-        approach_best_cm = 1e9;
-        approach_progress_t = now;
-        tam_seen_t = now;
-        approach_tries = 0;
-        backoff_until = 0;
-        heard_hello = false;
-        feedback.reset();
-        axis_known = false;
-        scan_phase = 0;
-        set_mode(RunnerMode::approach);
-        approach_step();
+        start_approach(h.msg.colour, h.msg.id);
         return true;
       }
     return false;  // the TAM is not in sight yet: keep following
@@ -206,20 +207,7 @@ bool Mark1Controller::State::consider_unattended_task() {
     for (const auto& s : per.robots)
       if (s.colour == hal::Colour::cyan && (s.pos - t.pos).norm() < kUnattendedClearCm) guarded = true;
     if (guarded) continue;
-    approach_unattended = true;
-    scan_phase = 0;
-    scan_since = now;
-    tam_seen_t = now;
-    approach_guardian = -1;
-    approach_colour = code;
-    approach_best_cm = 1e9;
-    approach_progress_t = now;
-    approach_tries = 0;
-    backoff_until = 0;
-    heard_hello = false;
-    feedback.reset();
-    set_mode(RunnerMode::approach);
-    approach_step();
+    start_approach(code, -1);
     return true;
   }
   return false;
@@ -296,7 +284,6 @@ void Mark1Controller::State::approach_step() {
 
   for (std::uint8_t b : dev.tam_link.received())
     if (b == TAM_ROBOT_HELLO) {
-      heard_hello = true;
       entry_heading = odo_heading;
       set_mode(RunnerMode::in_tam);
       return in_tam_step();

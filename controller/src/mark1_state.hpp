@@ -48,8 +48,6 @@ struct Mark1Controller::State {
   bool approach_unattended = false;  // no guardian: become its guardian
   int approach_guardian = -1;        // guardian's ID (-1 = none)
   std::uint8_t approach_colour = 0;  // task colour code
-  double approach_best_cm = 1e9;     // closest the TAM LED has been
-  double approach_progress_t = 0;    // last time approach_best_cm improved
   int approach_tries = 0;
   double tam_seen_t = 0;             // last time the camera saw the TAM
   // Unattended TAM: find its opening by circling the LED both ways until
@@ -65,12 +63,8 @@ struct Mark1Controller::State {
   double backoff_until = 0;          // reversing out of a failed entry
   double backoff_turn = 0;
   // In the TAM.
-  bool heard_hello = false;
   std::optional<bool> feedback;      // right / wrong from the TAM
-  double exit_turned_rad = 0;
   double exit_driven_cm = 0;
-  double exit_best_score = 1e9;
-  double exit_best_rad = 0;
   bool exit_aligned = false;
   double entry_heading = 0;  // odometry heading when the TAM said HELLO
   // T protocol (runner side).
@@ -134,6 +128,7 @@ struct Mark1Controller::State {
   void acknowledge_step();
   void become_guardian(bool positive);
   void start_exit();
+  void start_approach(std::uint8_t code, int guardian);
   void set_mode(RunnerMode m);
   mark1::Message runner_message() const;
 

@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "tsswarm/app/config_dump.hpp"
+#include "tsswarm/app/progress.hpp"
 #include "tsswarm/app/experiment_file.hpp"
 #include "tsswarm/app/results.hpp"
 #include "tsswarm/app/runner.hpp"
@@ -205,13 +206,6 @@ void write_sidecar(const std::filesystem::path& file, const json& header) {
   if (ec) throw std::runtime_error("cannot write " + file.string() + ": " + ec.message());
 }
 
-std::string hms(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const auto t = static_cast<long long>(std::llround(s));
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", t / 3600, (t / 60) % 60, t % 60);
-  return buf;
-}
 
 // The progress of a batch on stderr: a redrawn line on a terminal; plain
 // lines at each tenth of the runs (and at least every 30 s) otherwise.

@@ -5,8 +5,6 @@
 
 namespace tsswarm::app {
 
-namespace {
-
 std::string hms(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const auto t = static_cast<long long>(std::llround(s));
@@ -14,8 +12,6 @@ std::string hms(double s) {
   std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", t / 3600, (t / 60) % 60, t % 60);
   return buf;
 }
-
-}  // namespace
 
 std::string progress_line(double sim_s, double total_s, double wall_s) {
   const double pct = total_s > 0 ? 100.0 * sim_s / total_s : 100.0;

@@ -11,6 +11,9 @@
 
 namespace tsswarm::app {
 
+// A duration as H:MM:SS, "?" for a negative or non-finite one.
+std::string hms(double s);
+
 // "t = 123.4 / 600.0 s   20.6%   x1234 real time   ETA 0:00:03"
 std::string progress_line(double sim_s, double total_s, double wall_s);
 
