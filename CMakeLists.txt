@@ -50,6 +50,13 @@ if(TSSWARM_BUILD_TESTS)
   include(TsswarmTesting)
 endif()
 
+# A part that is still being built lands its CMakeLists.txt last.
+function(tsswarm_optional_subdirectory dir)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endfunction()
+
 add_subdirectory(protocol)
 add_subdirectory(hal)
 add_subdirectory(controller)
@@ -57,11 +64,20 @@ add_subdirectory(experiment)
 add_subdirectory(sim-hal)
 # Firmware: only the portable logic is built here (host compiler, unit-tested
 # with GoogleTest); the images are built by the firmware's own toolchains.
+# The logic is built by the overo preset too: the robot runtime's tests run it
+# behind fake buses and a pty (runtime/linux-board).
+add_subdirectory(firmware/pic)
+add_subdirectory(firmware/rab)
 if(NOT CMAKE_CROSSCOMPILING)
-  add_subdirectory(firmware/pic)
-  add_subdirectory(firmware/rab)
   add_subdirectory(tools/epuck-flash)
+  # The TAM (issue 7): portable firmware logic, the image run in simavr, and
+  # the XBee coordinator host program.
+  tsswarm_optional_subdirectory(firmware/tam-arduino)
+  tsswarm_optional_subdirectory(runtime/coordinator)
 endif()
+# The robot runtime on the Overo (issue 6): built on the host (tests against
+# fake buses) and by the overo preset (tsswarm-robot, tests under qemu-arm).
+tsswarm_optional_subdirectory(runtime/linux-board)
 if(TSSWARM_BUILD_TOOLS)
   add_subdirectory(apps/tsswarm)
 endif()

@@ -32,6 +32,9 @@ host_pkgs=(
   # for the mcu-avr preset, clang for the msp430 syntax check of the dsPIC
   # hardware layers (a host ctest)
   gcc-avr avr-libc simavr clang libclang-rt-14-dev
+  # the TAM firmware image run in simavr by host tests (libsimavr + libelf),
+  # and avrdude for the TAM flashing command
+  libsimavr-dev libelf-dev avrdude
 )
 # qemu-user only (no qemu-user-binfmt): the overo preset runs the tests through
 # CMAKE_CROSSCOMPILING_EMULATOR, not through binfmt_misc. libgmock-dev:armhf
@@ -40,6 +43,9 @@ host_pkgs=(
 arm_pkgs=(
   crossbuild-essential-armhf qemu-user
   libc6:armhf libstdc++6:armhf libgtest-dev:armhf libgmock-dev:armhf
+  # the robot runtime (runtime/linux-board): i2c-dev helpers and the OpenCV
+  # modules that co-install with the host's OpenCV (found by path)
+  libi2c-dev:armhf libopencv-core-dev:armhf libopencv-imgproc-dev:armhf
 )
 
 missing=()

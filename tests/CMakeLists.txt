@@ -15,6 +15,10 @@ endif()
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(firmware)
   add_subdirectory(tools)
+  tsswarm_optional_subdirectory(tam)          # TAM firmware logic + simavr image tests
+  tsswarm_optional_subdirectory(coordinator)  # the XBee coordinator
   include(TsswarmFirmwareSyntax)
   tsswarm_firmware_syntax_tests(REQUIRED)
 endif()
+# The robot runtime (host and overo): one folder per area.
+tsswarm_optional_subdirectory(runtime)

@@ -1,6 +1,6 @@
 # firmware/pic: the e-puck base's dsPIC30F6014A.
 #
-# Here (host builds only, see the top-level CMakeLists.txt) only the portable
+# Here (host and overo builds, see the top-level CMakeLists.txt) only the portable
 # logic is built, with the host compiler, for the unit tests in
 # tests/firmware/pic/ and for the Linux side, which may link the same frame
 # parser. The hardware layer hw/ is compiled by the XC16 toolchain
