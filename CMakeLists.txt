@@ -5,8 +5,14 @@ project(tsswarm VERSION 0.1.0 LANGUAGES C CXX)
 # code (docs/firmware-toolchains.md): the AVR toolchain (preset mcu-avr) the
 # 16-bit checks of the firmware logic, the XC16 toolchain the dsPIC images.
 if(CMAKE_SYSTEM_PROCESSOR STREQUAL "avr")
+  # TSSWARM_MCU_TARGET=tam (preset tam): the TAM firmware image instead.
+  set(TSSWARM_MCU_TARGET "mcu-tests" CACHE STRING "What the AVR build builds: mcu-tests or tam")
   enable_testing()
-  add_subdirectory(firmware/mcu-tests)
+  if(TSSWARM_MCU_TARGET STREQUAL "tam")
+    add_subdirectory(firmware/tam-arduino)
+  else()
+    add_subdirectory(firmware/mcu-tests)
+  endif()
   return()
 elseif(CMAKE_SYSTEM_PROCESSOR STREQUAL "dspic")
   add_subdirectory(firmware/images)
