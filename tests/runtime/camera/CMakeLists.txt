@@ -1,0 +1,9 @@
+# Tests of the robot's omnidirectional camera (runtime/linux-board/camera).
+tsswarm_add_test(NAME test_lb_camera LABEL unit TIMEOUT 60
+  SOURCES test_calibration.cpp test_blob_detector.cpp test_frame_sources.cpp test_board_camera.cpp
+          test_calibrate_tool.cpp
+  LIBS tsswarm::lb_camera)
+# The detector against sim-hal's camera model on rendered scenes.
+tsswarm_add_test(NAME test_lb_camera_scenes LABEL component TIMEOUT 120
+  SOURCES test_sim_scenes.cpp
+  LIBS tsswarm::lb_camera tsswarm::sim)
