@@ -6,6 +6,9 @@
 #   overo  armhf cross build, tests in qemu   (cmake --workflow --preset overo)
 #   mcu-avr  firmware logic built by avr-gcc (16-bit int), tests under simavr
 #            (cmake --workflow --preset mcu-avr)
+#   tam    the TAM firmware image, as a user builds it to flash (no tests of
+#          its own: the host and asan stages run the image in simavr)
+#            (cmake --workflow --preset tam)
 # Every stage runs even if an earlier one failed; the exit code is non-zero if
 # any stage (or the dependency install) failed. Logs: build/logs/<stage>.log.
 #
@@ -20,7 +23,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
 cd "$root" || exit 2
 
-default_stages=(host asan overo mcu-avr)
+default_stages=(host asan overo mcu-avr tam)
 stages=()
 deps=1
 fresh=()
@@ -28,12 +31,12 @@ usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --only)
-      [ $# -ge 2 ] || { echo "test-all: --only needs host, asan, overo or mcu-avr" >&2; exit 2; }
+      [ $# -ge 2 ] || { echo "test-all: --only needs host, asan, overo, mcu-avr or tam" >&2; exit 2; }
       IFS=',' read -r -a picked <<<"$2"
       for s in "${picked[@]}"; do
         case "$s" in
-          host|asan|overo|mcu-avr) stages+=("$s") ;;
-          *) echo "test-all: unknown stage '$s' (host, asan, overo, mcu-avr)" >&2; exit 2 ;;
+          host|asan|overo|mcu-avr|tam) stages+=("$s") ;;
+          *) echo "test-all: unknown stage '$s' (host, asan, overo, mcu-avr, tam)" >&2; exit 2 ;;
         esac
       done
       shift 2 ;;
@@ -83,6 +86,9 @@ for s in "${stages[@]}"; do
     tests_passed=$((tests_passed + total - failed))
     tests_failed=$((tests_failed + failed))
     detail[$s]="$((total - failed)) of $total tests passed"
+  elif [ "$s" = tam ] && [ "$rc" -eq 0 ]; then
+    elf=build/tam/firmware/tam-arduino/tam-firmware.elf
+    detail[$s]="image built: $(avr-size -C --mcu=atmega1284p "$elf" 2>/dev/null | grep -E '^(Program|Data):' | tr -s ' ' | paste -sd ';' -)"
   elif grep -q 'No tests were found' "$log"; then
     detail[$s]="no tests found"
   else
