@@ -1,0 +1,46 @@
+# runtime/linux-board/robot: configuration, the 100 ms step loop, device
+# health, the composition root tsswarm-robot and its tools
+# (docs/runtime/robot.md). Built on the host and by the overo preset.
+
+# toml++ header-only: Debian's package is a shared library for the host only
+# (no armhf build), so the runtime compiles the parser into its one config
+# translation unit. The headers are reached through a link in the build tree
+# (never -isystem /usr/include, which would shadow the cross compiler's libc).
+find_path(TSSWARM_TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
+set(_tsswarm_tomlpp_dir ${CMAKE_CURRENT_BINARY_DIR}/tomlpp-include)
+if(NOT EXISTS ${_tsswarm_tomlpp_dir}/toml++)
+  file(MAKE_DIRECTORY ${_tsswarm_tomlpp_dir})
+  file(CREATE_LINK ${TSSWARM_TOMLPP_INCLUDE_DIR}/toml++ ${_tsswarm_tomlpp_dir}/toml++ SYMBOLIC)
+endif()
+
+add_library(tsswarm_robot_core
+  src/config.cpp
+  src/controller_factory.cpp
+  src/log.cpp
+  src/runtime.cpp
+  src/shutdown_signal.cpp
+  src/step_loop.cpp
+)
+add_library(tsswarm::robot_core ALIAS tsswarm_robot_core)
+target_include_directories(tsswarm_robot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tsswarm_robot_core SYSTEM PRIVATE ${_tsswarm_tomlpp_dir})
+set_source_files_properties(src/config.cpp PROPERTIES COMPILE_DEFINITIONS "TOML_HEADER_ONLY=1;TOML_EXCEPTIONS=1")
+target_link_libraries(tsswarm_robot_core PUBLIC tsswarm::hal tsswarm::controller Threads::Threads)
+tsswarm_warnings(tsswarm_robot_core)
+
+# The composition root: the real drivers of i2c/, link/ and camera/.
+if(TARGET tsswarm_lb_i2c AND TARGET tsswarm_lb_link AND TARGET tsswarm_lb_camera)
+  add_library(tsswarm_robot_board src/board_robot.cpp)
+  add_library(tsswarm::robot_board ALIAS tsswarm_robot_board)
+  target_link_libraries(tsswarm_robot_board PUBLIC tsswarm_robot_core tsswarm_lb_i2c tsswarm_lb_link tsswarm_lb_camera)
+  tsswarm_warnings(tsswarm_robot_board)
+
+  add_executable(tsswarm-robot app/main.cpp)
+  target_link_libraries(tsswarm-robot PRIVATE tsswarm_robot_board)
+  tsswarm_warnings(tsswarm-robot)
+  # Static for the robot: the Overo's own root file system has an older glibc
+  # and libstdc++ (toolchains/arm-linux-gnueabihf.cmake).
+  if(TSSWARM_STATIC_ROBOT)
+    target_link_options(tsswarm-robot PRIVATE ${TSSWARM_STATIC_LINK_OPTIONS})
+  endif()
+endif()
