@@ -17,6 +17,7 @@ constexpr double kNtfMemoryS = 20.0;     // one G_NTF per runner and visit
 constexpr double kEchoS = 1.0;           // a guardian echoes an INH this long
 constexpr double kCloseTimeoutS = 10.0;   // a handover the guardian does not take is dropped
 constexpr double kDegToRad = mark1::kPi / 180.0;
+constexpr double kSweepMinProgressRad = 0.05; // a move phase that turns the branch less than this (0.75 cm at 15 cm) made no headway
 }  // namespace
 
 // Links and tails keep out of the space in front of a TAM, so that they never
@@ -84,7 +85,9 @@ bool Mark1Controller::State::tail_protocol(Message& m, double dir_bearing, bool 
     }
     tres_id = -1;  // no T_ACK: the runner left; offer again
   }
-  if (!offer) return false;
+  // A branch of max_branch_links links recruits no more: its tail only sweeps
+  // until it meets the next guardian.
+  if (!offer || (p.max_branch_links > 0 && link_no >= p.max_branch_links)) return false;
   for (const auto& h : per.heard) {
     if (h.from != Sender::runner || !h.msg.req_res || h.msg.tail) continue;
     tres_id = h.msg.id;  // first come, first served
@@ -225,6 +228,12 @@ void Mark1Controller::State::link_step() {
     if (sp && ss) {
       a = sp;
       b = ss;
+    } else if (est) {
+      // An established link closes gaps only towards its own neighbours:
+      // where branches cross, the nearest chain members may be another
+      // branch's, and pulling towards them collapses the chain into a knot.
+      a = sp ? sp : ss;
+      b = nullptr;
     }
   }
   if (!a) return;
@@ -333,16 +342,34 @@ void Mark1Controller::State::tail_step() {
     }
   }
   // Nobody joins: the branch is stuck on a wall; sweep anticlockwise, with
-  // pauses for the links to align.
+  // pauses for the links to align. With tail_sweep_reverse, a sweep that
+  // makes no headway round its predecessor for two move phases in a row
+  // (stuck in a corner, against a TAM or another branch) reverses; progress
+  // is the turn of the direction predecessor -> tail in the odometry frame.
   bool moving = false;
   if (pred && in_place && now - last_join_t > p.tail_join_timeout_s && tres_id < 0) {
     const double period = p.tail_sweep_move_s + p.tail_sweep_pause_s;
     const double phase = period > 0 ? std::fmod(now - sweep_phase_t, period) : 0.0;
+    const double around = mark1::wrap_pi(odo_heading + pred->angle_rad + mark1::kPi);
     if (phase < p.tail_sweep_move_s) {
       const V2 u = pred->pos * (-1.0 / std::max(pred->distance_cm, 1.0));  // predecessor -> tail
-      v = mark1::rot90_ccw(u);
+      v = mark1::rot90_ccw(u) * sweep_sign;
       moving = true;
+      if (!sweep_tracking) {
+        sweep_tracking = true;
+        sweep_start_around = around;
+      }
+    } else if (sweep_tracking) {  // the first pause step: how far did it get?
+      sweep_tracking = false;
+      const double progress = mark1::wrap_pi(around - sweep_start_around) * sweep_sign;
+      sweep_stalls = progress < kSweepMinProgressRad ? sweep_stalls + 1 : 0;
+      if (p.tail_sweep_reverse && sweep_stalls >= 2) {
+        sweep_sign = -sweep_sign;
+        sweep_stalls = 0;
+      }
     }
+  } else {
+    sweep_tracking = false;
   }
   if (tail_protocol(m, dir, in_place && !moving)) {
     role = Role::link;

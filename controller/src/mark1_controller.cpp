@@ -43,6 +43,8 @@ void require(bool ok, const char* what) {
 
 void validate(const Mark1Params& p) {
   require(p.tasks >= 3 && p.tasks <= mark1::kMaxCnd, "tasks (m) must be 3..7");
+  require(p.max_branch_links >= 0 && p.max_branch_links <= mark1::kMaxLinkNo,
+          "max_branch_links must be 0..31 (0 = no limit; link numbers wrap after 31)");
   require(p.speed_cm_s > 0 && p.speed_cm_s <= hal::kMaxWheelSpeedCmS, "speed_cm_s must be in (0, 12.9]");
   require(p.turn_speed_cm_s > 0 && p.turn_speed_cm_s <= hal::kMaxWheelSpeedCmS, "turn_speed_cm_s must be in (0, 12.9]");
   require(p.link_speed_cm_s > 0 && p.link_speed_cm_s <= hal::kMaxWheelSpeedCmS, "link_speed_cm_s must be in (0, 12.9]");

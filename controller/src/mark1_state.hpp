@@ -101,6 +101,10 @@ struct Mark1Controller::State {
   bool closing = false;   // tail: handing over to a guardian
   int closing_guardian = -1;
   double sweep_phase_t = 0;
+  double sweep_sign = 1.0;       // tail: +1 anticlockwise round the predecessor, -1 clockwise
+  bool sweep_tracking = false;   // tail: inside a move phase of the sweep
+  double sweep_start_around = 0; // tail: direction predecessor -> tail at its start, rad (odometry)
+  int sweep_stalls = 0;          // tail: move phases in a row without headway
   double last_dir = mark1::kPi;  // tail: bearing of the T_DIR sector
 
   // ---- steps

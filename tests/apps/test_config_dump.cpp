@@ -36,6 +36,17 @@ TEST(ConfigDump, ResolvedTomlIsAnExperimentFileWithTheSameValues) {
   EXPECT_NO_THROW(validate_experiment(again));
 }
 
+// Seeds above TOML's integer range (2^63 - 1): half of a batch's derived
+// seeds. They are written as decimal strings and read back exactly.
+TEST(ConfigDump, SeedAboveTomlIntegerRangeRoundTrips) {
+  const Experiment e = parse_experiment_text("[swarm]\nseed = \"9977752331369882244\"\n", "big.toml");
+  EXPECT_EQ(e.world.seed, 9977752331369882244ull);
+  const std::string text = resolved_config_toml(e);
+  const Experiment again = parse_experiment_text(text, "resolved.toml");
+  EXPECT_EQ(again.world.seed, 9977752331369882244ull) << text;
+  EXPECT_EQ(config_json(again), config_json(e));
+}
+
 TEST(ConfigDump, DefaultsRoundTrip) {
   const Experiment e = parse_experiment_text("", "empty.toml");
   const Experiment again = parse_experiment_text(resolved_config_toml(e), "resolved.toml");

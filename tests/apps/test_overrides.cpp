@@ -68,6 +68,11 @@ TEST(Overrides, NamedOptionsApply) {
   apply_overrides(e, ovs);
   EXPECT_EQ(e.world.robots, 5);
   EXPECT_EQ(e.world.seed, 77u);
+  // A run's seed from a batch (derived seeds use all 64 bits) is accepted as is.
+  Experiment big = base();
+  const std::vector<Override> big_seed = {make_override(named("--seed"), "9977752331369882244")};
+  apply_overrides(big, big_seed);
+  EXPECT_EQ(big.world.seed, 9977752331369882244ull);
   EXPECT_EQ(e.duration_s, 12.5);
   EXPECT_EQ(e.world.arena.sides, 8);
   EXPECT_EQ(e.world.arena.side_m, 1.0);  // an integer is fine for a float
@@ -139,6 +144,9 @@ TEST(Overrides, WrongTypes) {
   expect_error({make_override(named("--robots"), "many")}, "--robots many", "swarm.robots",
                "expected an integer, got a string");
   expect_error({make_override(named("--seed"), "-4")}, "--seed -4", "swarm.seed", "negative");
+  expect_error({make_override(named("--seed"), "18446744073709551616")}, "--seed 18446744073709551616", "swarm.seed",
+               "below 2^64");
+  expect_error({parse_set("swarm.seed=\"12x\"")}, "--set swarm.seed=\"12x\"", "swarm.seed", "below 2^64");
   expect_error({make_override(named("--side"), "wide")}, "--side wide", "arena.side_m", "expected a number");
   expect_error({make_override(named("--side"), "0.9.1")}, "--side 0.9.1", "arena.side_m", "expected a number");
   expect_error({make_override(named("--duration"), "")}, "--duration ", "duration_s", "expected a number");

@@ -5,6 +5,7 @@
 // state machine (performing a task, joining a branch), never by poking state.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -413,13 +414,42 @@ TEST(Mark1Link, EstablishedLinkOnlyClosesGapsByDefault) {
   g.step_with({packet(est, 26, 0)}, {{Colour::yellow, 26.0, 0.0}, {Colour::cyan, 15.0, kPi}});
   ASSERT_TRUE(g.c.established());
   EXPECT_GT(forward(g), 0.0);
-  // Too close: not widened.
-  g.step_with({}, {{Colour::yellow, 8.0, 0.0}, {Colour::cyan, 15.0, kPi}});
+  // Too close (both neighbours identified): not widened.
+  const m1::Message guardian = g_adv(5, 0, true, Colour::red);
+  g.step_with({packet(est, 8, 0), packet(guardian, 15, kPi)}, {{Colour::yellow, 8.0, 0.0}, {Colour::cyan, 15.0, kPi}});
   EXPECT_EQ(forward(g), 0.0);
   EXPECT_EQ(turning(g), 0.0);
   // Bent: no alignment once established.
-  g.step_with({}, {{Colour::yellow, 15.0, kPi / 2}, {Colour::cyan, 15.0, kPi}});
+  g.step_with({packet(est, 15, kPi / 2), packet(guardian, 15, kPi)},
+              {{Colour::yellow, 15.0, kPi / 2}, {Colour::cyan, 15.0, kPi}});
   EXPECT_EQ(turning(g), 0.0);
+}
+
+TEST(Mark1Link, EstablishedLinkClosesGapsOnlyTowardsItsOwnNeighbours) {
+  Rig g;
+  make_link(g);
+  m1::Message est;
+  est.id = 50;
+  est.brn = 0;
+  est.link_no = 2;
+  est.est = true;
+  g.step_with({packet(est, 15, 0)}, {{Colour::yellow, 15.0, 0.0}, {Colour::cyan, 15.0, kPi}});
+  ASSERT_TRUE(g.c.established());
+  // Its neighbours unheard this step; the nearest chain members the camera
+  // sees are another branch's (a crossing): no pull towards them.
+  g.step_with({}, {{Colour::yellow, 26.0, kPi / 2}, {Colour::yellow, 28.0, -kPi / 2}});
+  EXPECT_EQ(forward(g), 0.0);
+  EXPECT_EQ(turning(g), 0.0);
+  // Its own successor, identified and 26 cm away: the gap is closed.
+  m1::Message other;
+  other.id = 77;
+  other.brn = 1;
+  other.link_no = 3;
+  other.est = true;
+  g.step_with({packet(est, 26, 0.0), packet(other, 20, kPi / 2)},
+              {{Colour::yellow, 20.0, kPi / 2}, {Colour::yellow, 26.0, 0.0}});
+  EXPECT_GT(forward(g), 0.0);
+  EXPECT_NEAR(turning(g), 0.0, 1e-9);
 }
 
 // The runner's decision at a guardian, for every CND / CONF / CNT case.
@@ -485,4 +515,62 @@ TEST(Mark1Runner, SendsGntfAfterPerforming) {
   EXPECT_EQ(m->cnd_cnt, 1);  // CNT including this task
   EXPECT_EQ(m->colour, m1::colour_code(Colour::blue));
   EXPECT_FALSE(m->inh || m->req_res || m->tail);
+}
+
+namespace {
+
+// The tail (link 1 of branch 0) sweeping: no join for tail_join_timeout_s.
+// World frame: the tail at the origin, first heading along +x, its
+// predecessor (the guardian) fixed at (0, -15 cm). The tail is wedged: it
+// turns on the spot as commanded but cannot move, so the guardian's bearing
+// turns against the robot's own rotation. step() returns where the commanded
+// motion points round the guardian: +1 anticlockwise (world direction pi:
+// the guardian -> tail direction is +pi/2), -1 clockwise, 0 paused or only
+// turning on the spot.
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+struct WedgedTail {
+  Rig& g;
+  double heading = 0;  // rad, world, integrated from the commanded wheels
+  int step() {
+    g.step_with({}, {{Colour::cyan, 15.0, wrap(-kPi / 2 - heading)}});
+    const auto w = g.r.wheels.s;
+    heading += (w.right_cm_s - w.left_cm_s) / tsswarm::hal::kAxleLengthCm * 0.1;
+    const double fwd = 0.5 * (w.left_cm_s + w.right_cm_s);
+    if (fwd == 0.0) return 0;
+    const double dir = fwd > 0 ? heading : heading + kPi;
+    return std::cos(dir - kPi) > 0 ? 1 : -1;
+  }
+};
+
+}  // namespace
+
+// Thesis §3.5, proposed fix 3: a sweep that makes no headway reverses.
+TEST(Mark1Tail, SweepWithoutHeadwayReverses) {
+  for (const bool reverse : {true, false}) {
+    SCOPED_TRACE(reverse ? "tail_sweep_reverse" : "thesis: always anticlockwise");
+    tsswarm::controller::Mark1Params params;
+    params.tail_sweep_reverse = reverse;
+    Rig g(params);
+    join_as_tail(g);
+    ASSERT_EQ(g.c.role(), Role::tail);
+    WedgedTail t{g};
+    int ccw = 0, cw = 0, first_cw = -1;
+    for (int i = 0; i < 600; ++i) {
+      const int d = t.step();
+      if (d == 1) ++ccw;
+      if (d == -1) {
+        ++cw;
+        if (first_cw < 0) first_cw = i;
+      }
+    }
+    ASSERT_GT(ccw, 0) << "the tail never swept anticlockwise";
+    if (reverse) {
+      EXPECT_GT(cw, 0) << "the sweep kept pushing without headway";
+      // Not before two whole stalled move phases after the join timeout.
+      EXPECT_GT(first_cw, 150 + 40);
+    } else {
+      EXPECT_EQ(cw, 0);
+    }
+  }
 }

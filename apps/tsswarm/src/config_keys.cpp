@@ -1,6 +1,7 @@
 #include "tsswarm/app/config_keys.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -97,6 +98,8 @@ const std::array kKeys = {
     KeySpec{"mark1.tail_sweep_speed_cm_s", KeyKind::real, KeyCheck::turn_speed, TSSWARM_FIELD(double, mark1.tail_sweep_speed_cm_s)},
     KeySpec{"mark1.tail_sweep_move_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.tail_sweep_move_s)},
     KeySpec{"mark1.tail_sweep_pause_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.tail_sweep_pause_s)},
+    KeySpec{"mark1.max_branch_links", KeyKind::integer, KeyCheck::non_negative, TSSWARM_FIELD(int, mark1.max_branch_links)},
+    KeySpec{"mark1.tail_sweep_reverse", KeyKind::boolean, KeyCheck::none, TSSWARM_FIELD(bool, mark1.tail_sweep_reverse)},
     KeySpec{"mark1.t_res_timeout_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.t_res_timeout_s)},
     KeySpec{"mark1.guardian_detect_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.guardian_detect_cm)},
     KeySpec{"mark1.guardian_exit_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.guardian_exit_cm)},
@@ -228,7 +231,11 @@ KeyValue get_value(const Experiment& e, const KeySpec& spec) {
         const auto& v = f(m);
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, int>) return static_cast<std::int64_t>(v);
-        else if constexpr (std::is_same_v<T, std::uint64_t>) return static_cast<std::int64_t>(v);
+        else if constexpr (std::is_same_v<T, std::uint64_t>) {
+          // Above TOML's integer range: a decimal string (see apply_node).
+          if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) return std::to_string(v);
+          return static_cast<std::int64_t>(v);
+        }
         else return v;
       },
       spec.field);
@@ -239,6 +246,17 @@ std::string set_value(Experiment& e, const KeySpec& spec, const KeyValue& v) {
       [&](auto f) -> std::string {
         auto& dst = f(e);
         using T = std::decay_t<decltype(dst)>;
+        if constexpr (std::is_same_v<T, std::uint64_t>) {
+          if (const auto* s = std::get_if<std::string>(&v)) {
+            std::uint64_t u = 0;
+            const char* end = s->data() + s->size();
+            const auto r = std::from_chars(s->data(), end, u);
+            if (s->empty() || r.ec != std::errc() || r.ptr != end)
+              return "expected a non-negative integer below 2^64 (as an integer or a decimal string), got \"" + *s + "\"";
+            dst = u;
+            return std::string();
+          }
+        }
         if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>) {
           const auto* i = std::get_if<std::int64_t>(&v);
           if (!i) return std::string("expected ") + std::string(kind_description(spec.kind));

@@ -62,9 +62,15 @@ void apply_node(Experiment& e, const KeySpec& spec, const toml::node& n, const O
       v = n.as_boolean()->get();
       break;
     case KeyKind::integer:
-    case KeyKind::seed:
       if (!n.is_integer()) fail(origin, n, key, wrong_type(spec, n));
       v = n.as_integer()->get();
+      break;
+    case KeyKind::seed:
+      // TOML integers stop at 2^63 - 1; larger seeds (half of a batch's
+      // derived seeds) are written as decimal strings.
+      if (n.is_integer()) v = n.as_integer()->get();
+      else if (n.is_string()) v = n.as_string()->get();
+      else fail(origin, n, key, wrong_type(spec, n));
       break;
     case KeyKind::real:
       if (n.is_integer()) v = static_cast<double>(n.as_integer()->get());

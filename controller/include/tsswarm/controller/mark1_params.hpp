@@ -33,6 +33,8 @@ struct Mark1Params {
   double tail_sweep_speed_cm_s = 3.0;  // sweep motion speed
   double tail_sweep_move_s = 2.0;      // sweep: move for ...
   double tail_sweep_pause_s = 2.0;     // ... then pause for ...
+  int max_branch_links = 0;            // a branch stops recruiting at this many links (0 = no limit)
+  bool tail_sweep_reverse = false;     // a sweep that makes no headway reverses (thesis §3.5, fix 3)
   double t_res_timeout_s = 2.0;        // a runner's T_REQ without T_RES expires
   double guardian_detect_cm = 30.0;    // a tail that sees a guardian this close closes the branch
 

@@ -83,6 +83,8 @@ const std::array kKeys = {
     TSSWARM_MARK1(tail_sweep_speed_cm_s, turn_speed),
     TSSWARM_MARK1(tail_sweep_move_s, non_negative),
     TSSWARM_MARK1(tail_sweep_pause_s, non_negative),
+    Key{"mark1.tail_sweep_reverse", Kind::boolean, Check::none, TSSWARM_F(bool, mark1.tail_sweep_reverse)},
+    Key{"mark1.max_branch_links", Kind::integer, Check::non_negative, TSSWARM_F(int, mark1.max_branch_links)},
     TSSWARM_MARK1(t_res_timeout_s, non_negative),
     TSSWARM_MARK1(guardian_detect_cm, non_negative),
     TSSWARM_MARK1(guardian_exit_cm, non_negative),
