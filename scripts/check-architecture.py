@@ -136,6 +136,7 @@ LAYERS = [
     ("experiment", rule_experiment, True),
     ("sim-hal", forbid("tsswarm/controller/", "tsswarm/runtime/", "tsswarm/app/", layer="sim-hal/"), True),
     ("runtime/linux-board", forbid("tsswarm/sim/", "tsswarm/app/", layer="runtime/linux-board/"), False),
+    ("runtime/coordinator", forbid("tsswarm/sim/", "tsswarm/app/", "tsswarm/controller/", layer="runtime/coordinator/"), False),
     ("protocol", rule_protocol, True),
     ("firmware", rule_firmware, False),
 ]
