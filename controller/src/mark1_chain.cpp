@@ -228,7 +228,7 @@ void Mark1Controller::State::link_step() {
     if (sp && ss) {
       a = sp;
       b = ss;
-    } else if (est) {
+    } else if (est && p.link_gaps_own_neighbours_only) {
       // An established link closes gaps only towards its own neighbours:
       // where branches cross, the nearest chain members may be another
       // branch's, and pulling towards them collapses the chain into a knot.

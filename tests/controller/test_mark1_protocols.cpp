@@ -426,7 +426,9 @@ TEST(Mark1Link, EstablishedLinkOnlyClosesGapsByDefault) {
 }
 
 TEST(Mark1Link, EstablishedLinkClosesGapsOnlyTowardsItsOwnNeighbours) {
-  Rig g;
+  tsswarm::controller::Mark1Params own;
+  own.link_gaps_own_neighbours_only = true;
+  Rig g(own);
   make_link(g);
   m1::Message est;
   est.id = 50;

@@ -92,6 +92,7 @@ const std::array kKeys = {
     KeySpec{"mark1.link_alignment_tolerance_deg", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.link_alignment_tolerance_deg)},
     KeySpec{"mark1.link_speed_cm_s", KeyKind::real, KeyCheck::turn_speed, TSSWARM_FIELD(double, mark1.link_speed_cm_s)},
     KeySpec{"mark1.link_close_gaps_when_established", KeyKind::boolean, KeyCheck::none, TSSWARM_FIELD(bool, mark1.link_close_gaps_when_established)},
+    KeySpec{"mark1.link_gaps_own_neighbours_only", KeyKind::boolean, KeyCheck::none, TSSWARM_FIELD(bool, mark1.link_gaps_own_neighbours_only)},
     KeySpec{"mark1.chain_tam_clearance_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.chain_tam_clearance_cm)},
     KeySpec{"mark1.tail_spacing_tolerance_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.tail_spacing_tolerance_cm)},
     KeySpec{"mark1.tail_join_timeout_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.tail_join_timeout_s)},

@@ -27,12 +27,20 @@ target_include_directories(tsswarm_robot_core SYSTEM PRIVATE ${_tsswarm_tomlpp_d
 set_source_files_properties(src/config.cpp PROPERTIES COMPILE_DEFINITIONS "TOML_HEADER_ONLY=1;TOML_EXCEPTIONS=1")
 target_link_libraries(tsswarm_robot_core PUBLIC tsswarm::hal tsswarm::controller Threads::Threads)
 tsswarm_warnings(tsswarm_robot_core)
+# camera.source = "opencv" is accepted only when the camera's OpenCV videoio
+# source is built (host builds with OpenCV; never the overo build).
+if(TARGET tsswarm_lb_camera_opencv)
+  target_compile_definitions(tsswarm_robot_core PRIVATE TSSWARM_CAMERA_HAVE_OPENCV=1)
+endif()
 
 # The composition root: the real drivers of i2c/, link/ and camera/.
 if(TARGET tsswarm_lb_i2c AND TARGET tsswarm_lb_link AND TARGET tsswarm_lb_camera)
   add_library(tsswarm_robot_board src/board_robot.cpp)
   add_library(tsswarm::robot_board ALIAS tsswarm_robot_board)
   target_link_libraries(tsswarm_robot_board PUBLIC tsswarm_robot_core tsswarm_lb_i2c tsswarm_lb_link tsswarm_lb_camera)
+  if(TARGET tsswarm_lb_camera_opencv)
+    target_link_libraries(tsswarm_robot_board PUBLIC tsswarm_lb_camera_opencv)
+  endif()
   tsswarm_warnings(tsswarm_robot_board)
 
   add_executable(tsswarm-robot app/main.cpp)

@@ -51,7 +51,9 @@ struct Rig {
   std::unique_ptr<rr::Runtime> rt;
   std::unique_ptr<Forward> ctl;
 
-  Rig() {
+  // camera_source: "files" (the folder), or "opencv" (the same PPM frame read
+  // through OpenCV as an image sequence; host builds with OpenCV videoio).
+  explicit Rig(const std::string& camera_source = "files") {
     dir = std::filesystem::temp_directory_path() / ("tsswarm-board-robot-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir / "frames");
@@ -62,8 +64,11 @@ struct Rig {
     bench->start();
     const auto cfg = rr::parse_config("[robot]\nid = 4\nperiod_ms = 25\n[i2c]\nbus = \"unix:" + bc.socket_path +
                                           "\"\n[link]\ndevice = \"" + peer.device_path() +
-                                          "\"\ntimeout_ms = 60\n[camera]\nsource = \"files\"\ndevice = \"" +
-                                          (dir / "frames").string() + "\"\n",
+                                          "\"\ntimeout_ms = 60\n[camera]\nsource = \"" + camera_source +
+                                          "\"\ndevice = \"" +
+                                          (camera_source == "opencv" ? (dir / "frames" / "f%d.ppm").string()
+                                                                     : (dir / "frames").string()) +
+                                          "\"\n",
                                       "board-robot.toml");
     board = std::make_unique<rr::BoardRobot>(cfg, 4, log);
     rt = std::make_unique<rr::Runtime>(board->loop_devices(), board->raw_wheels(), log);
@@ -146,3 +151,26 @@ TEST(RobotBoard, CameraThatDisappearsIsDegradedThenRecovers) {
   ASSERT_TRUE(r.step_until([&] { return !r.rt->health().degraded(hal::Device::camera); }, 30)) << r.log_text.str();
   EXPECT_NE(r.log_text.str().find("camera recovered"), std::string::npos);
 }
+
+#if defined(TSSWARM_CAMERA_HAVE_OPENCV) && TSSWARM_CAMERA_HAVE_OPENCV
+// camera.source = "opencv": the composition root builds OpenCvFrameSource; the
+// controller sees the rendered yellow LED (18 cm, 0.4 rad); removing the
+// frames degrades the camera and putting them back recovers it.
+TEST(RobotBoard, OpenCvCameraSourceSeesTheFrameAndRecovers) {
+  Rig r("opencv");
+  ASSERT_TRUE(r.step_until([&] { return !r.rt->health().degraded(hal::Device::camera); }, 5)) << r.log_text.str();
+  r.rt->step();
+  const auto blobs = r.ctl->d.camera.blobs();
+  ASSERT_EQ(blobs.size(), 1u) << r.log_text.str();
+  EXPECT_EQ(blobs[0].colour, hal::Colour::yellow);
+  EXPECT_NEAR(blobs[0].angle_rad, 0.4, 0.02);
+  EXPECT_NEAR(blobs[0].distance_cm, 18.0, 0.02 * 18.0 + 0.2);
+  std::filesystem::remove_all(r.dir / "frames");
+  ASSERT_TRUE(r.step_until([&] { return r.rt->health().degraded(hal::Device::camera); }, 5));
+  EXPECT_NE(r.log_text.str().find("camera degraded"), std::string::npos) << r.log_text.str();
+  std::filesystem::create_directories(r.dir / "frames");
+  r.write_frames();
+  ASSERT_TRUE(r.step_until([&] { return !r.rt->health().degraded(hal::Device::camera); }, 30)) << r.log_text.str();
+  EXPECT_NE(r.log_text.str().find("camera recovered"), std::string::npos);
+}
+#endif

@@ -116,6 +116,22 @@ TEST(RobotConfig, ErrorsNameTheFileAndTheKey) {
   expect_error("robot = 3\n", "robot", "must be a table");
 }
 
+// camera.source = "opencv": accepted where the OpenCV videoio source is built
+// (host builds with OpenCV), a clear error elsewhere (the overo build).
+TEST(RobotConfig, TheOpenCvCameraSourceNeedsABuildWithVideoio) {
+  const std::string text = "[camera]\nsource = \"opencv\"\ndevice = \"/dev/video0\"\n";
+  if (rr::opencv_camera_available()) {
+    const rr::RobotConfig c = rr::parse_config(text, "robot.toml");
+    EXPECT_EQ(c.camera.source, "opencv");
+    EXPECT_EQ(c.camera.device, "/dev/video0");
+  } else {
+    expect_error(text, "camera.source", "camera.source = opencv needs a build with OpenCV videoio");
+  }
+#if defined(__arm__)
+  EXPECT_FALSE(rr::opencv_camera_available()) << "the armhf build has no OpenCV videoio";
+#endif
+}
+
 TEST(RobotConfig, ErrorCarriesTheLineOfTheKey) {
   try {
     (void)rr::parse_config("[robot]\nseed = 1\n\n[link]\nbaud = 12\n", "robot.toml");

@@ -25,6 +25,7 @@ struct Mark1Params {
   double link_alignment_tolerance_deg = 10.0;  // no alignment correction within +-
   double link_speed_cm_s = 3.0;            // speed of link corrections
   bool link_close_gaps_when_established = true;  // thesis: false (links freeze)
+  bool link_gaps_own_neighbours_only = false;    // an established link closes gaps only towards its identified neighbours
   double chain_tam_clearance_cm = 22.0;    // links and tails keep this far from a TAM's LED
 
   // Tail (Fig 3.9, 3.10)

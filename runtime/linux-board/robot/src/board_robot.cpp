@@ -15,6 +15,9 @@
 #include "tsswarm/runtime/camera/board_camera.hpp"
 #include "tsswarm/runtime/camera/calibration.hpp"
 #include "tsswarm/runtime/camera/file_source.hpp"
+#if defined(TSSWARM_CAMERA_HAVE_OPENCV) && TSSWARM_CAMERA_HAVE_OPENCV
+#include "tsswarm/runtime/camera/opencv_source.hpp"
+#endif
 #include "tsswarm/runtime/camera/v4l2_source.hpp"
 #include "tsswarm/runtime/i2c/calibration_file.hpp"
 #include "tsswarm/runtime/i2c/ground_sensor_driver.hpp"
@@ -266,10 +269,18 @@ BoardRobot::BoardRobot(const RobotConfig& cfg, std::uint8_t robot_id, Log& log)
     cam::CameraCalibration cc = cam::default_calibration();
     if (!cfg.camera.calibration.empty()) cc = cam::load_calibration(cfg.camera.calibration);
     std::unique_ptr<cam::FrameSource> src;
-    if (cfg.camera.source == "files")
+    if (cfg.camera.source == "files") {
       src = std::make_unique<cam::FileFrameSource>(cfg.camera.device, true);
-    else
+    } else if (cfg.camera.source == "opencv") {
+#if defined(TSSWARM_CAMERA_HAVE_OPENCV) && TSSWARM_CAMERA_HAVE_OPENCV
+      src = std::make_unique<cam::OpenCvFrameSource>(cfg.camera.device,
+                                                     cam::OpenCvOptions{cc.width_px, cc.height_px, true, 2});
+#else
+      throw ConfigError(file, "camera.source", "camera.source = opencv needs a build with OpenCV videoio");
+#endif
+    } else {
       src = std::make_unique<cam::V4l2FrameSource>(cfg.camera.device);
+    }
     m.camera = std::make_unique<cam::BoardCamera>(std::move(src), cc);
     m.loop.push_back(std::make_unique<CameraLoopDevice>(*m.camera));
   }

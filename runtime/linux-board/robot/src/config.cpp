@@ -23,6 +23,14 @@ ConfigError::ConfigError(const std::string& origin, const std::string& key, cons
 
 std::string bus_spec(const RobotConfig& cfg, const I2cDeviceConfig& d) { return d.bus.empty() ? cfg.i2c_bus : d.bus; }
 
+bool opencv_camera_available() {
+#if defined(TSSWARM_CAMERA_HAVE_OPENCV) && TSSWARM_CAMERA_HAVE_OPENCV
+  return true;
+#else
+  return false;
+#endif
+}
+
 namespace {
 
 enum class Kind { boolean, integer, real, text, colour, id, bus };
@@ -77,6 +85,8 @@ const std::array kKeys = {
     TSSWARM_MARK1(link_speed_cm_s, turn_speed),
     Key{"mark1.link_close_gaps_when_established", Kind::boolean, Check::none,
         TSSWARM_F(bool, mark1.link_close_gaps_when_established)},
+    Key{"mark1.link_gaps_own_neighbours_only", Kind::boolean, Check::none,
+        TSSWARM_F(bool, mark1.link_gaps_own_neighbours_only)},
     TSSWARM_MARK1(chain_tam_clearance_cm, non_negative),
     TSSWARM_MARK1(tail_spacing_tolerance_cm, non_negative),
     TSSWARM_MARK1(tail_join_timeout_s, non_negative),
@@ -201,7 +211,11 @@ std::string check_text(Check c, const std::string& v) {
       if (v != "serial" && v != "can") return "must be \"serial\" or \"can\"";
       break;
     case Check::camera_source:
-      if (v != "v4l2" && v != "files") return "must be \"v4l2\" or \"files\"";
+      if (v == "opencv") {
+        if (!opencv_camera_available()) return "camera.source = opencv needs a build with OpenCV videoio";
+        break;
+      }
+      if (v != "v4l2" && v != "files") return "must be \"v4l2\" or \"files\" (or \"opencv\" on builds with OpenCV videoio)";
       break;
     case Check::path:
       if (v.find('\0') != std::string::npos) return "must not contain a NUL byte";

@@ -45,8 +45,10 @@ struct LinkConfig {
 
 struct CameraConfig {
   bool enabled = true;
-  std::string source = "v4l2";        // "v4l2" (device) or "files" (a folder of frames, tests)
-  std::string device = "/dev/video1"; // V4L2 device, or the frames folder for "files"
+  std::string source = "v4l2";        // "v4l2" (device), "files" (a folder of frames, tests) or
+                                      // "opencv" (OpenCV videoio; host builds only)
+  std::string device = "/dev/video1"; // V4L2 device, the frames folder for "files", or for "opencv"
+                                      // a device, a video file or an image sequence pattern
   std::string calibration;            // blob-detector calibration ("" = built-in defaults)
 };
 
@@ -80,6 +82,9 @@ struct RobotConfig {
 
 // The bus spec a device is opened on: its own `bus`, else [i2c] bus.
 std::string bus_spec(const RobotConfig& cfg, const I2cDeviceConfig& d);
+// Whether this build has the OpenCV videoio camera source (camera.source =
+// "opencv"): host builds with OpenCV videoio; never the armhf (overo) build.
+bool opencv_camera_available();
 
 // Reads `path`. Throws ConfigError (file, key, message) on any error,
 // including a file that cannot be read or is not valid TOML.
