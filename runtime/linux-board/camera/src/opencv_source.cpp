@@ -59,8 +59,10 @@ bool OpenCvFrameSource::open_capture(std::string& error) {
     if (w != opt_.width_px || h != opt_.height_px)
       return fail(error, "the device gives " + size_text(w, h) + ", not the configured " +
                              size_text(opt_.width_px, opt_.height_px) + " (OpenCV source does not resize)");
-  } else if (!cap.open(path_, cv::CAP_ANY)) {
-    return fail(error, "cannot open the video file or image sequence (OpenCV, CAP_ANY)");
+  } else if (!cap.open(path_, cv::CAP_FFMPEG)) {
+    // FFmpeg alone (files and printf-style image sequences): CAP_ANY would
+    // also try GStreamer, whose plugin scan is slow and leaks (libusb).
+    return fail(error, "cannot open the video file or image sequence (OpenCV, CAP_FFMPEG)");
   }
   return true;
 }

@@ -10,7 +10,7 @@
 //     cv::CAP_V4L2, asking for the configured width x height; a device that
 //     gives another size is refused at open();
 //   - anything else: a video file (e.g. an MJPG .avi) or an image sequence
-//     pattern (e.g. "frames/%04d.png"), opened with cv::CAP_ANY. At the end,
+//     pattern (e.g. "frames/%04d.png"), opened with cv::CAP_FFMPEG. At the end,
 //     with `loop` the source starts again from the first frame, without it
 //     read() fails ("end of frames").
 // Each frame (BGR, or grey / BGRA, from OpenCV) is converted to the camera's
