@@ -13,6 +13,7 @@ add_library(tsswarm_pic_logic STATIC
   logic/link_parser.c
   logic/link_writer.c
   logic/proximity.c
+  logic/si3000.c
   logic/stepper.c
   logic/tone.c
   logic/tone_pcm.c

@@ -9,7 +9,7 @@
  *   IR receivers 0..7 on AN8..AN15, microphones on AN2..AN4,
  *   accelerometer x, y, z on AN5..AN7
  *   battery low RF1 (input, active low: Vbatt < 3.4 V)
- *   audio amplifier enable RF0 (kept off: see README, speaker)
+ *   audio power / Si3000 reset RF0 (low at boot; codec_init raises it)
  *   UART2 (Linux board) U2RX RF4, U2TX RF5 (driven by the UART)
  *
  * Ownership, to avoid read-modify-write races: LATD (motors) and LATF/LATG

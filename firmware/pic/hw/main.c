@@ -77,8 +77,8 @@ int main(void)
     board_init();
     adc_init();
     uart2_init();
+    codec_init(); /* before tick_init: it writes LATF (RF0, audio power) */
     tick_init();
-    codec_init();
     control_init(&g_ctl, (uint32_t)TSSWARM_PIC_BUILD_ID);
     link_tx_init(&g_tx);
     control_announce(&g_ctl, &g_tx); /* tells the host we (re)booted */

@@ -2,7 +2,7 @@
 #include "rab_hw.h"
 
 rab_board_t rab_hw_board;
-volatile uint16_t rab_hw_adc[16] RAB_DMA_BUFFER;
+volatile uint16_t rab_hw_adc[32] RAB_DMA_BUFFER;
 
 /* FRC -> FRC with PLL at 79.23 MHz (FCY 39.61 MIPS). */
 static void clock_init(void)
@@ -19,35 +19,45 @@ static void clock_init(void)
 
 static void ports_init(void)
 {
-    LATD = (uint16_t)(LATD & (uint16_t)~(RAB_EMITTER_PINS | RAB_PROBE_PIN)); /* emitters off */
-    TRISD = (uint16_t)(TRISD & (uint16_t)~(RAB_EMITTER_PINS | RAB_PROBE_PIN | 0x0001u)); /* + OC1 (RD0) */
-    TRISB = (uint16_t)(TRISB | RAB_ADC_INPUTS);
+    AD1PCFGL = 0xFFFFu; /* AN0..AN15 digital: port B carries the emitters and the SPI chip select */
+    LATB = (uint16_t)((LATB & (uint16_t)~RAB_EMITTER_PINS) | RAB_SPI_CS_PIN); /* emitters off, CS high */
+    TRISB = (uint16_t)(TRISB & (uint16_t)~(RAB_EMITTER_PINS | RAB_SPI_CS_PIN));
+    TRISD = (uint16_t)((TRISD | RAB_RX_PINS) & (uint16_t)~0x0001u); /* receivers in, OC1 (RD0) out */
+    /* Peak detector resets released (low), the probe LED off. */
+    LATF = (uint16_t)(LATF & (uint16_t)~(RAB_RESET_F | RAB_IR_POWER_PIN));
+    LATG = (uint16_t)(LATG & (uint16_t)~RAB_RESET_G);
+    LATA = (uint16_t)(LATA & (uint16_t)~(RAB_RESET_A | RAB_PROBE_PIN));
+    TRISF = (uint16_t)(TRISF & (uint16_t)~(RAB_RESET_F | RAB_IR_POWER_PIN | 0x0040u | 0x0100u)); /* + SCK1, SDO1 */
+    TRISF = (uint16_t)(TRISF | 0x0080u);                                                       /* SDI1 in */
+    TRISG = (uint16_t)(TRISG & (uint16_t)~RAB_RESET_G);
+    TRISA = (uint16_t)(TRISA & (uint16_t)~(RAB_RESET_A | RAB_PROBE_PIN));
+    LATF = (uint16_t)(LATF | RAB_IR_POWER_PIN); /* IR emission supply on, as the original */
 }
 
-/* Carrier: Timer3 free-running at FCY / 86, OC1 in PWM mode. */
+/* Carrier: Timer3 free-running at FCY / 86, OC1 in PWM mode, 50 % duty. */
 static void carrier_init(void)
 {
     T3CON = 0u;
     TMR3 = 0u;
     PR3 = RAB_CARRIER_PR;
     OC1CON = 0u;
-    OC1R = rab_hw_duty(RAB_TX_POWER_DEFAULT);
-    OC1RS = OC1R;
+    OC1R = RAB_CARRIER_DUTY;
+    OC1RS = RAB_CARRIER_DUTY;
     OC1CON = (uint16_t)(OCxCON_OCTSEL_T3 | OCxCON_OCM_PWM);
     T3CON = (uint16_t)(TxCON_TON | TxCON_TCKPS_1);
 }
 
-/* Peak detectors: ADC1 12-bit, scanning AN0..AN11 continuously (auto-sample,
+/* Peak detectors: ADC1 12-bit, scanning AN20..AN31 continuously (auto-sample,
  * auto-convert: 3 + 14 TAD of 126 ns = 2.1 us per input, 26 us per scan),
- * DMA0 in peripheral-indirect (scatter/gather) mode, so that rab_hw_adc[i]
- * always holds the latest conversion of ANi. No interrupt. */
+ * DMA0 in peripheral-indirect (scatter/gather) mode, so that rab_hw_adc[n]
+ * always holds the latest conversion of ANn. No interrupt. (The original
+ * converts one channel at a time on demand.) */
 static void adc_init(void)
 {
     AD1CON1 = 0u;
-    AD1PCFGL = (uint16_t)~RAB_ADC_INPUTS; /* AN0..AN11 analog, the rest digital */
-    AD1PCFGH = 0xFFFFu;
-    AD1CSSL = RAB_ADC_INPUTS;
-    AD1CSSH = 0u;
+    AD1PCFGH = RAB_ADC_PCFGH;
+    AD1CSSL = 0u;
+    AD1CSSH = RAB_ADC_CSSH;
     AD1CHS0 = 0u;
     AD1CON2 = (uint16_t)(AD1CON2_CSCNA | (11u << AD1CON2_SMPI_SHIFT)); /* AVDD/AVSS refs, 12 per DMA block */
     AD1CON3 = (uint16_t)((3u << AD1CON3_SAMC_SHIFT) | (4u << AD1CON3_ADCS_SHIFT)); /* TAD = 5 TCY */
@@ -62,6 +72,16 @@ static void adc_init(void)
 
     AD1CON1 = (uint16_t)(AD1CON1_AD12B | AD1CON1_SSRC_AUTO | AD1CON1_ASAM); /* ADDMABM = 0 */
     AD1CON1 = (uint16_t)(AD1CON1 | AD1CON1_ADON);
+}
+
+/* SPI1 master, 8-bit, clock idle low, data changes on the active-to-idle edge,
+ * FCY / 128 (the original's settings), chip select by hand on RB2. */
+static void spi_init(void)
+{
+    SPI1STAT = 0u;
+    SPI1CON1 = (uint16_t)(SPICON1_CKE | SPICON1_MSTEN | SPICON1_SPRE_8 | SPICON1_PPRE_16);
+    SPI1CON2 = 0u;
+    SPI1STAT = SPISTAT_SPIEN;
 }
 
 /* I2C1 slave at 0x20, clock stretching so the interrupt has time to answer. */
@@ -88,12 +108,22 @@ static void slot_timer_init(void)
     T2CON = (uint16_t)(TxCON_TON | TxCON_TCKPS_1);
 }
 
-/* TX power 0 (longest range) .. 255 (shortest) -> OC1 duty 43 .. 1 of 86 [I]:
- * the LED current follows the carrier's duty cycle. */
-uint16_t rab_hw_duty(uint8_t tx_power)
+/* Register 12 -> the potentiometer, one byte (0 = longest range). Main loop.
+ * LATB is shared with the slot interrupt (emitters), so the chip-select
+ * read-modify-writes are masked; the transfer itself (~1000 cycles) is not. */
+void rab_hw_set_power(uint8_t tx_power)
 {
-    uint16_t span = (uint16_t)(RAB_CARRIER_DUTY_MAX - 1u);
-    return (uint16_t)(1u + (uint16_t)(((uint32_t)(255u - tx_power) * span + 127u) / 255u));
+    uint16_t sr = rab_hw_mask_isrs();
+    LATB = (uint16_t)(LATB & (uint16_t)~RAB_SPI_CS_PIN);
+    rab_hw_unmask_isrs(sr);
+    (void)SPI1BUF; /* clears SPIRBF */
+    SPI1BUF = tx_power;
+    while ((SPI1STAT & SPISTAT_SPIRBF) == 0u) {
+    }
+    (void)SPI1BUF;
+    sr = rab_hw_mask_isrs();
+    LATB = (uint16_t)(LATB | RAB_SPI_CS_PIN);
+    rab_hw_unmask_isrs(sr);
 }
 
 void rab_hw_init(void)
@@ -103,6 +133,8 @@ void rab_hw_init(void)
     rab_board_init(&rab_hw_board);
     adc_init();
     carrier_init();
+    spi_init();
+    rab_hw_set_power((uint8_t)RAB_TX_POWER_DEFAULT);
     i2c_init();
     slot_timer_init();
 }

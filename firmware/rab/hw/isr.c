@@ -9,20 +9,26 @@
 static uint16_t next_emitters; /* computed in the previous slot */
 
 /* 100 us slot. The emitter pins change first, at a fixed latency after the
- * timer event, with the mask computed one slot earlier; then the 12 latest
- * ADC results go to the decoders and the next mask is computed. */
+ * timer event, with the mask computed one slot earlier; then the receivers'
+ * chips (PORTD, active low) and their 12 latest peak conversions go to the
+ * decoders, and the peak detectors to reset in the next slot are set. */
 RAB_ISR(_T2Interrupt)
 {
     uint16_t s[RAB_AIR_RECEIVERS];
+    uint16_t reset;
+    uint16_t on;
     uint8_t i;
     IFS0 = (uint16_t)(IFS0 & (uint16_t)~IFS0_T2IF);
-    LATD = (uint16_t)((LATD & (uint16_t)~RAB_EMITTER_PINS) | (uint16_t)(next_emitters << RAB_EMITTER_SHIFT) |
-                      RAB_PROBE_PIN);
+    LATB = (uint16_t)((LATB & (uint16_t)~RAB_EMITTER_PINS) | rab_hw_emitter_bits(next_emitters));
+    LATA = (uint16_t)(LATA | RAB_PROBE_PIN);
+    on = (uint16_t)(((uint16_t)~PORTD & RAB_RX_PINS) >> RAB_RX_SHIFT);
     for (i = 0u; i < RAB_AIR_RECEIVERS; ++i) {
-        s[i] = (uint16_t)(rab_hw_adc[i] & 0x0FFFu); /* never trust: 12 bits only */
+        s[i] = (uint16_t)(rab_hw_adc[RAB_ADC_FIRST + i] & 0x0FFFu); /* never trust: 12 bits only */
     }
-    next_emitters = (uint16_t)(rab_board_slot(&rab_hw_board, s) & RAB_TX_ALL_EMITTERS);
-    LATD = (uint16_t)(LATD & (uint16_t)~RAB_PROBE_PIN);
+    next_emitters = (uint16_t)(rab_board_slot_mask(&rab_hw_board, on, s, &reset) & RAB_TX_ALL_EMITTERS);
+    LATF = (uint16_t)((LATF & (uint16_t)~RAB_RESET_F) | rab_hw_reset_f(reset));
+    LATG = (uint16_t)((LATG & (uint16_t)~RAB_RESET_G) | rab_hw_reset_g(reset));
+    LATA = (uint16_t)((LATA & (uint16_t)~(RAB_RESET_A | RAB_PROBE_PIN)) | rab_hw_reset_a(reset));
 }
 
 /* I2C1 slave event: the address byte (after a START or repeated START), a

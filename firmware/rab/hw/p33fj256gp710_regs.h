@@ -2,7 +2,7 @@
  * dsPIC33FJ256GP710 that firmware/rab/hw/ touches, and only those. Addresses
  * and bit positions from the device data sheet / family reference manual
  * (sections: CPU, interrupts, oscillator, timers, output compare, ADC, DMA,
- * I2C, I/O ports). Plain C: volatile 16-bit accesses at fixed addresses. */
+ * I2C, SPI, I/O ports). Plain C: volatile 16-bit accesses at fixed addresses. */
 #ifndef RAB_P33FJ256GP710_REGS_H
 #define RAB_P33FJ256GP710_REGS_H
 
@@ -64,10 +64,29 @@
 #define I2CSTAT_R_W 0x0004u /* 1 = read (slave transmits) */
 #define I2CSTAT_RBF 0x0002u
 
+/* SPI1 (master: the emitters' power potentiometer) */
+#define SPI1STAT RAB_SFR(0x0240u)
+#define SPI1CON1 RAB_SFR(0x0242u)
+#define SPI1CON2 RAB_SFR(0x0244u)
+#define SPI1BUF RAB_SFR(0x0248u)
+#define SPISTAT_SPIEN 0x8000u
+#define SPISTAT_SPIRBF 0x0001u
+#define SPICON1_CKE 0x0100u    /* output changes from active to idle clock */
+#define SPICON1_MSTEN 0x0020u
+#define SPICON1_SPRE_8 0x0000u /* SPRE<4:2> = 000: secondary prescale 8:1 */
+#define SPICON1_PPRE_16 0x0001u /* PPRE<1:0> = 01: primary prescale 16:1 */
+
 /* I/O ports */
+#define TRISA RAB_SFR(0x02C0u)
+#define LATA RAB_SFR(0x02C4u)
 #define TRISB RAB_SFR(0x02C6u)
+#define LATB RAB_SFR(0x02CAu)
 #define TRISD RAB_SFR(0x02D2u)
-#define LATD RAB_SFR(0x02D6u)
+#define PORTD RAB_SFR(0x02D4u)
+#define TRISF RAB_SFR(0x02DEu)
+#define LATF RAB_SFR(0x02E2u)
+#define TRISG RAB_SFR(0x02E4u)
+#define LATG RAB_SFR(0x02E8u)
 
 /* ADC1 */
 #define ADC1BUF0 RAB_SFR(0x0300u)

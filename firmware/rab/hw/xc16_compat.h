@@ -14,7 +14,7 @@
 /* Interrupt service routine: context saved by the compiler, no PSV use. */
 #define RAB_ISR(name) void __attribute__((__interrupt__, __no_auto_psv__)) name(void)
 /* Variable placed in DMA RAM (the ADC's DMA channel writes there). */
-#define RAB_DMA_BUFFER __attribute__((__space__(dma), __aligned__(32)))
+#define RAB_DMA_BUFFER __attribute__((__space__(dma), __aligned__(64))) /* 32 words, peripheral-indirect */
 /* Offset of a DMA RAM variable, for DMAxSTA. */
 #define RAB_DMA_OFFSET(var) ((uint16_t)__builtin_dmaoffset(&(var)))
 /* Oscillator switch: the OSCCON unlock sequences are builtins. */

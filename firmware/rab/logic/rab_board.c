@@ -20,6 +20,13 @@ uint16_t rab_board_slot(rab_board_t *b, const uint16_t sample[RAB_AIR_RECEIVERS]
     return rab_tx_slot(&b->tx);
 }
 
+uint16_t rab_board_slot_mask(rab_board_t *b, uint16_t on, const uint16_t peak[RAB_AIR_RECEIVERS],
+                             uint16_t *peak_reset)
+{
+    *peak_reset = rab_rx_slot_mask(&b->rx, on, peak);
+    return rab_tx_slot(&b->tx);
+}
+
 bool rab_board_take(rab_board_t *b, rab_raw_t *raw)
 {
     return rab_rx_pop(&b->rx, raw);

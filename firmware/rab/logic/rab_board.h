@@ -2,13 +2,19 @@
  * computation, the 10-deep receive FIFO and the I2C register file / slave.
  *
  * Who calls what (firmware/rab/hw/ does exactly this, and the tests too):
- *   100 us timer interrupt : rab_board_slot()        (ADC samples in, emitter mask out)
+ *   100 us timer interrupt : rab_board_slot_mask()   (e-RandB: chip mask + peaks in, emitter mask out)
+ *                            or rab_board_slot()     (ADC samples thresholded: host model, tests)
  *   I2C slave interrupt    : rab_slave_*()           (one call per peripheral event)
  *   main loop              : rab_board_take(), rab_board_compute(), rab_board_deliver()
  *                            (or rab_board_process() = the three in a row)
  * The slot and I2C interrupts run at the same priority, so they never preempt
- * each other; the main loop masks them only around take and deliver (copies),
- * never around the computation. Portable C99, no hardware access.
+ * each other. The main loop decodes and groups frames (rab_rx_take) without
+ * masking them: the decoder's hand-over is single-producer/single-consumer.
+ * It masks them only around rab_rx_commit (the counters that the I2C
+ * interrupt reads and resets) and deliver (the FIFO), never around decoding
+ * or the computation. rab_board_take = rab_rx_take + rab_rx_commit, for
+ * callers in one context; firmware/rab/hw/main.c calls the two apart.
+ * Portable C99, no hardware access.
  */
 #ifndef RAB_BOARD_H
 #define RAB_BOARD_H
@@ -60,6 +66,12 @@ void rab_board_init(rab_board_t *b);
 
 /* 100 us slot: decodes one sample per receiver, returns the emitters to light. */
 uint16_t rab_board_slot(rab_board_t *b, const uint16_t sample[RAB_AIR_RECEIVERS]);
+
+/* The slot for digital receivers (rab_rx_slot_mask): chip mask and peaks in,
+ * emitters to light out; *peak_reset = the receivers whose peak detector to
+ * hold in reset during the next slot. What firmware/rab/hw/isr.c calls. */
+uint16_t rab_board_slot_mask(rab_board_t *b, uint16_t on, const uint16_t peak[RAB_AIR_RECEIVERS],
+                             uint16_t *peak_reset);
 
 bool rab_board_take(rab_board_t *b, rab_raw_t *raw);
 void rab_board_compute(const rab_board_t *b, const rab_raw_t *raw, rab_msg_t *msg);

@@ -10,25 +10,29 @@ void rab_tx_init(rab_tx_t *tx)
     tx->stored_bits = (uint8_t)RAB_AIR_DEFAULT_BITS;
 }
 
-/* Bit sequence of one frame: data LSB first, then the check MSB first. As
- * data lengths are multiples of 8, the check sits in the low nibble of byte
- * bits / 8, bit-reversed so that it, too, is sent from bit 0 upwards. */
-static void fill_seq(uint8_t s[RAB_TX_SEQ_BYTES], uint32_t data, uint8_t bits)
+/* Writes one frame of `bits` data bits into the planes of the emitters of
+ * `mask`: data LSB first (byte by byte: no variable 32-bit shifts on a
+ * 16-bit CPU), then the 4-bit check MSB first. */
+static void put_frame(uint16_t *plane, uint16_t mask, uint32_t data, uint8_t bits)
 {
+    const uint16_t keep = (uint16_t)~mask;
     uint8_t c = rab_air_check(data, bits);
-    uint8_t k;
     uint8_t n = (uint8_t)(bits >> 3);
-    for (k = 0u; k < RAB_TX_SEQ_BYTES; ++k) {
-        s[k] = (uint8_t)(k < n ? ((data >> (8u * k)) & 0xFFu) : 0u);
+    uint8_t byte;
+    uint8_t k;
+    for (byte = 0u; byte < n; ++byte) {
+        uint8_t v = (uint8_t)((data >> (8u * byte)) & 0xFFu);
+        for (k = 0u; k < 8u; ++k, v = (uint8_t)(v >> 1), ++plane) {
+            *plane = (uint16_t)((*plane & keep) | ((v & 1u) != 0u ? mask : 0u));
+        }
     }
-    s[n] = (uint8_t)(((c & 1u) << 3) | ((c & 2u) << 1) | ((c & 4u) >> 1) | ((c & 8u) >> 3));
+    for (k = 0u; k < RAB_AIR_CHECK_BITS; ++k, ++plane) {
+        *plane = (uint16_t)((*plane & keep) | ((((unsigned)c >> (RAB_AIR_CHECK_BITS - 1u - k)) & 1u) != 0u ? mask : 0u));
+    }
 }
 
 void rab_tx_queue(rab_tx_t *tx, uint16_t mask, uint32_t data, uint8_t bits)
 {
-    uint8_t s[RAB_TX_SEQ_BYTES];
-    uint8_t(*pend)[RAB_TX_SEQ_BYTES];
-    uint8_t e;
     mask &= RAB_TX_ALL_EMITTERS;
     if (mask == 0u || !rab_air_bits_valid(bits)) {
         return;
@@ -37,20 +41,13 @@ void rab_tx_queue(rab_tx_t *tx, uint16_t mask, uint32_t data, uint8_t bits)
         tx->pend_mask = 0u; /* one length per round: older requests of another length are dropped */
         tx->pend_bits = bits;
     }
-    fill_seq(s, data, bits);
-    pend = tx->seq[tx->cur ^ 1u];
-    for (e = 0u; e < RAB_AIR_EMITTERS; ++e) {
-        if (((unsigned)mask >> e) & 1u) {
-            memcpy(pend[e], s, sizeof s);
-        }
-    }
-    /* Uniform (the fast path) when this request covers every pending emitter. */
-    tx->pend_uniform = (uint8_t)(((tx->pend_mask | mask) == mask) ? 1u : 0u);
+    put_frame(tx->plane[tx->cur ^ 1u], mask, data, bits);
     tx->pend_mask |= mask;
 }
 
 void rab_tx_store(rab_tx_t *tx, uint8_t e, uint32_t data, uint8_t bits)
 {
+    uint16_t bit;
     if (e >= RAB_AIR_EMITTERS || !rab_air_bits_valid(bits)) {
         return;
     }
@@ -58,21 +55,28 @@ void rab_tx_store(rab_tx_t *tx, uint8_t e, uint32_t data, uint8_t bits)
         tx->stored_mask = 0u; /* older data of another length is forgotten */
         tx->stored_bits = bits;
     }
+    bit = (uint16_t)(1u << e);
     tx->stored_data[e] = rab_air_mask(data, bits);
-    fill_seq(tx->stored_seq[e], data, bits);
-    tx->stored_mask = (uint16_t)(tx->stored_mask | (1u << e));
+    put_frame(tx->stored_plane, bit, data, bits);
+    tx->stored_mask = (uint16_t)(tx->stored_mask | bit);
 }
 
 void rab_tx_send_stored(rab_tx_t *tx, uint8_t bits)
 {
-    uint8_t(*pend)[RAB_TX_SEQ_BYTES];
-    uint8_t e;
-    if (tx->stored_mask == 0u || !rab_air_bits_valid(bits)) {
+    uint16_t *pend;
+    uint16_t m = tx->stored_mask;
+    uint16_t keep = (uint16_t)~m;
+    uint8_t b;
+    uint8_t n;
+    if (m == 0u || !rab_air_bits_valid(bits)) {
         return;
     }
-    if (bits != tx->stored_bits) {
+    if (bits != tx->stored_bits) { /* re-encode every stored frame for the new length */
+        uint8_t e;
         for (e = 0u; e < RAB_AIR_EMITTERS; ++e) {
-            fill_seq(tx->stored_seq[e], tx->stored_data[e], bits);
+            if ((((unsigned)m >> e) & 1u) != 0u) {
+                put_frame(tx->stored_plane, (uint16_t)(1u << e), tx->stored_data[e], bits);
+            }
         }
         tx->stored_bits = bits;
     }
@@ -80,23 +84,12 @@ void rab_tx_send_stored(rab_tx_t *tx, uint8_t bits)
         tx->pend_mask = 0u;
         tx->pend_bits = bits;
     }
-    pend = tx->seq[tx->cur ^ 1u];
-    for (e = 0u; e < RAB_AIR_EMITTERS; ++e) {
-        if (((unsigned)tx->stored_mask >> e) & 1u) {
-            memcpy(pend[e], tx->stored_seq[e], RAB_TX_SEQ_BYTES);
-        }
+    pend = tx->plane[tx->cur ^ 1u];
+    n = (uint8_t)(bits + RAB_AIR_CHECK_BITS);
+    for (b = 0u; b < n; ++b) {
+        pend[b] = (uint16_t)((pend[b] & keep) | (tx->stored_plane[b] & m));
     }
-    tx->pend_uniform = 0u;
-    tx->pend_mask |= tx->stored_mask;
-}
-
-static uint8_t lowest_bit(uint16_t m)
-{
-    uint8_t i = 0u;
-    while (i < 15u && (((unsigned)m >> i) & 1u) == 0u) {
-        ++i;
-    }
-    return i;
+    tx->pend_mask |= m;
 }
 
 uint16_t rab_tx_slot(rab_tx_t *tx)
@@ -109,8 +102,6 @@ uint16_t rab_tx_slot(rab_tx_t *tx)
         }
         tx->cur ^= 1u;
         tx->active = tx->pend_mask;
-        tx->uniform = tx->pend_uniform;
-        tx->first = tx->uniform ? lowest_bit(tx->active) : 0u;
         tx->total = (uint8_t)RAB_AIR_CHIPS(tx->pend_bits);
         tx->chip = 0u;
         tx->pend_mask = 0u;
@@ -118,33 +109,11 @@ uint16_t rab_tx_slot(rab_tx_t *tx)
     k = tx->chip;
     if (k < RAB_AIR_HEADER_CHIPS) {
         out = tx->active;
+    } else if (((k - RAB_AIR_HEADER_CHIPS) & 1u) == 0u) { /* first chip of a bit: 1 = (on, off) */
+        out = (uint16_t)(tx->plane[tx->cur][(k - RAB_AIR_HEADER_CHIPS) >> 1] & tx->active);
+        tx->bits = out;
     } else {
-        uint8_t j = (uint8_t)(k - RAB_AIR_HEADER_CHIPS);
-        if ((j & 1u) == 0u) { /* first chip of a bit: compute the bit of every emitter */
-            uint8_t(*s)[RAB_TX_SEQ_BYTES] = tx->seq[tx->cur];
-            uint8_t b = (uint8_t)(j >> 1);
-            uint8_t byte = (uint8_t)(b >> 3);
-            uint8_t sh = (uint8_t)(b & 7u);
-            uint16_t m = 0u;
-            if (tx->uniform) {
-                if (((unsigned)s[tx->first][byte] >> sh) & 1u) {
-                    m = tx->active;
-                }
-            } else {
-                uint16_t act = tx->active;
-                uint16_t bit = 1u;
-                uint8_t e;
-                for (e = 0u; e < RAB_AIR_EMITTERS; ++e, bit = (uint16_t)(bit << 1)) {
-                    if ((act & bit) != 0u && (((unsigned)s[e][byte] >> sh) & 1u) != 0u) {
-                        m |= bit;
-                    }
-                }
-            }
-            tx->bits = m;
-            out = m; /* 1 = (on, off) */
-        } else {
-            out = (uint16_t)(tx->active & (uint16_t)~tx->bits);
-        }
+        out = (uint16_t)(tx->active & (uint16_t)~tx->bits);
     }
     tx->chip = (uint8_t)(k + 1u);
     if (tx->chip >= tx->total) {

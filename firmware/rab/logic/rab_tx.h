@@ -16,22 +16,24 @@
 
 #include "tsswarm/protocol/rab_air.h"
 
-#define RAB_TX_SEQ_BYTES 5u /* data (<= 32 bits) + check (4 bits), LSB first */
+#define RAB_TX_PLANES (RAB_AIR_MAX_BITS + RAB_AIR_CHECK_BITS) /* bits of the longest frame */
 #define RAB_TX_ALL_EMITTERS 0x0FFFu
 
+/* Frames are stored transposed, as bit planes: plane[b] = the emitters whose
+ * frame bit b (data LSB first, then the check MSB first) is 1. A request
+ * pays for the transposition (rab_tx_queue: 36 plane updates; rab_tx_store:
+ * the same for one emitter; rab_tx_send_stored: a masked copy), so that the
+ * slot costs one load per bit whatever the emitters carry. */
 typedef struct {
-    uint8_t seq[2][RAB_AIR_EMITTERS][RAB_TX_SEQ_BYTES]; /* [cur] on air, [cur ^ 1] pending */
-    uint8_t cur;          /* index of the buffer on the air */
+    uint16_t plane[2][RAB_TX_PLANES]; /* [cur] on the air, [cur ^ 1] pending */
+    uint8_t cur;          /* index of the planes on the air */
     uint8_t chip;         /* next chip of the frame on the air */
     uint8_t total;        /* chips of the frame on the air; 0 = idle */
     uint8_t pend_bits;    /* data bits of the pending frames */
-    uint8_t uniform;      /* frame on the air: all emitters carry the same data */
-    uint8_t pend_uniform;
-    uint8_t first;        /* uniform frame: an emitter whose sequence is used */
     uint16_t active;      /* emitters of the frame on the air */
     uint16_t pend_mask;   /* emitters with a pending frame */
     uint16_t bits;        /* value of the current bit, one per emitter */
-    uint8_t stored_seq[RAB_AIR_EMITTERS][RAB_TX_SEQ_BYTES]; /* registers 0..11 */
+    uint16_t stored_plane[RAB_TX_PLANES]; /* registers 0..11, transposed */
     uint32_t stored_data[RAB_AIR_EMITTERS];
     uint16_t stored_mask;
     uint8_t stored_bits;
@@ -44,7 +46,7 @@ void rab_tx_init(rab_tx_t *tx);
 void rab_tx_queue(rab_tx_t *tx, uint16_t mask, uint32_t data, uint8_t bits);
 
 /* Stores data for emitter e (registers 0..11), encoded now so that sending is
- * a copy (short I2C interrupt). */
+ * a masked copy (short I2C interrupt). */
 void rab_tx_store(rab_tx_t *tx, uint8_t e, uint32_t data, uint8_t bits);
 
 /* Queues one frame of its stored data on every emitter that has some

@@ -21,5 +21,6 @@ tsswarm_warnings(tsswarm_epl_c11_check CONVERSION)
 tsswarm_add_test(NAME test_firmware_pic LABEL unit
   SOURCES test_epl_codec.cpp test_epl_can.cpp test_link_parser.cpp test_watchdog.cpp
           test_stepper.cpp test_ircom.cpp test_sensors_tone.cpp test_control_step.cpp test_tone_pcm.cpp
+          test_si3000.cpp
           $<TARGET_OBJECTS:tsswarm_epl_c99_check> $<TARGET_OBJECTS:tsswarm_epl_c11_check>
   LIBS tsswarm::pic_logic tsswarm::protocol)

@@ -5,7 +5,8 @@
  *   clang -fsanitize=fuzzer,address,undefined ...
  * Input: a sequence of operations, low 3 bits of each op byte:
  *   0 START   1 address <byte>   2 master writes <byte>   3 master reads
- *   4 STOP    5 slot, receivers on per <lo> <hi> mask     6 slot, 12 raw
+ *   4 STOP    5 slot, receivers on per <lo> <hi> mask (bit 15 set: through
+ *   rab_board_slot_mask, the chip mask given directly)     6 slot, 12 raw
  *   16-bit samples <24 bytes>   7 main-loop step
  * Any invariant broken aborts (a crash for libFuzzer). */
 #include <stddef.h>
@@ -31,8 +32,7 @@ static void invariants(const rab_board_t *b)
     check(b->fifo.count <= RAB_RX_FIFO_DEPTH && b->fifo.head < RAB_RX_FIFO_DEPTH);
     check(rab_air_bits_valid(b->data_bits) && rab_air_bits_valid(b->rx.bits));
     check((b->rx.busy & ~RAB_TX_ALL_EMITTERS) == 0u && (b->rx.second & ~b->rx.busy) == 0u);
-    check(b->rx.q_head < RAB_RX_QUEUE && b->rx.q_tail < RAB_RX_QUEUE);
-    check(b->rx.group_open < (1u << RAB_RX_GROUPS));
+    check((uint8_t)(b->rx.end_head - b->rx.end_tail) <= RAB_RX_ENDS && b->rx.ndec <= RAB_AIR_RECEIVERS);
     check(b->tx.total <= RAB_AIR_MAX_CHIPS && (b->tx.total == 0u || b->tx.chip < b->tx.total));
     check((b->tx.pend_mask & ~RAB_TX_ALL_EMITTERS) == 0u && (b->tx.stored_mask & ~RAB_TX_ALL_EMITTERS) == 0u);
     check(b->slave_state <= (uint8_t)RAB_SLAVE_READ);
@@ -77,7 +77,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             for (k = 0u; k < RAB_AIR_RECEIVERS; ++k) {
                 s[k] = (uint16_t)(((on >> k) & 1u) != 0u ? 3000u : 30u);
             }
-            check((rab_board_slot(&b, s) & ~RAB_TX_ALL_EMITTERS) == 0u);
+            if ((on & 0x8000u) != 0u) { /* the e-RandB path: the chip mask given, peaks from s */
+                uint16_t reset = 0xFFFFu;
+                check((rab_board_slot_mask(&b, on, s, &reset) & ~RAB_TX_ALL_EMITTERS) == 0u);
+                check((reset & ~RAB_TX_ALL_EMITTERS) == 0u && (reset & b.rx.busy) == 0u);
+            } else {
+                check((rab_board_slot(&b, s) & ~RAB_TX_ALL_EMITTERS) == 0u);
+            }
             break;
         }
         case 6:
