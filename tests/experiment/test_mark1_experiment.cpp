@@ -254,6 +254,25 @@ TEST_F(Mark1Experiments, BadSettingsAndTamsAreRejected) {
   EXPECT_THROW(e.on_byte(-1, 0, 0), std::out_of_range);
 }
 
+TEST_F(Mark1Experiments, CountBytesMeanNothingToMarkI) {
+  start(3, 3);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_FALSE(exp().booth(k).uses_count_byte());
+    EXPECT_EQ(exp().booth(k).count_limit(), 0);
+  }
+  const int k = hidden(0);
+  exp().on_robot_entered(k, 1.0);
+  exp().on_byte(k, 9, 1.1);
+  exp().on_byte(k, tam_robot_count_byte(9, 5), 1.2);  // would be a bad count in Mark II
+  exp().step(3.1);
+  EXPECT_EQ(port.now(k), TAM_ROBOT_RIGHT);  // the verdict did not wait for a count
+  EXPECT_EQ(perform(other_than(1), 9), TAM_ROBOT_WRONG);
+  const auto& r = exp().record();
+  EXPECT_EQ(r.tasks_done, 0);
+  EXPECT_EQ(r.count_disagreements, 0);
+  EXPECT_EQ(r.bad_count_bytes, 0);
+}
+
 TEST_F(Mark1Experiments, UnitTargetFinishesAtTheFirstSequence) {
   start(3, 1, {.task_duration_s = 0.5, .target_sequences = 1});
   for (int pos = 0; pos < 3; ++pos) perform(hidden(pos), 3);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "fake_tam_port.hpp"
+#include "recording_judge.hpp"
 #include "tsswarm/experiment/tam_booth.hpp"
 #include "tsswarm/protocol/tam_robot.h"
 
@@ -12,20 +13,7 @@ namespace tsswarm::experiment {
 namespace {
 
 using testing::FakeTamPort;
-
-struct RecordingJudge final : TaskJudge {
-  struct Call {
-    int tam;
-    std::uint8_t robot;
-    double t;
-  };
-  std::uint8_t task_completed(int tam, std::uint8_t robot_id, double t_s) override {
-    calls.push_back({tam, robot_id, t_s});
-    return answer;
-  }
-  std::vector<Call> calls;
-  std::uint8_t answer = TAM_ROBOT_RIGHT;
-};
+using testing::RecordingJudge;
 
 class Booth : public ::testing::Test {
  protected:
@@ -36,6 +24,8 @@ class Booth : public ::testing::Test {
 
 TEST_F(Booth, StartsEmptyAndSilent) {
   booth.reset();
+  EXPECT_FALSE(booth.uses_count_byte());
+  EXPECT_EQ(booth.count_limit(), 0);
   EXPECT_EQ(booth.state(), BoothState::empty);
   EXPECT_EQ(port.now(2), std::nullopt);
   EXPECT_EQ(port.history[2].size(), 1u);  // reset told the TAM to be silent
@@ -65,6 +55,7 @@ TEST_F(Booth, FullDialogue) {
   EXPECT_EQ(judge.calls[0].tam, 2);
   EXPECT_EQ(judge.calls[0].robot, 42);
   EXPECT_DOUBLE_EQ(judge.calls[0].t, 13.0);
+  EXPECT_EQ(judge.calls[0].count, -1);  // no count bytes in a Mark I booth
   EXPECT_EQ(port.now(2), TAM_ROBOT_RIGHT);
   EXPECT_EQ(booth.tasks_completed(), 1);
 
@@ -92,10 +83,14 @@ TEST_F(Booth, OnlyTheFirstByteAfterHelloIsTheId) {
   booth.reset();
   booth.robot_entered(0);
   booth.byte_received(5, 0.1);
-  booth.byte_received(6, 0.2);  // ignored while working
+  booth.byte_received(6, 0.2);  // ignored while working (a count byte means nothing to a Mark I booth)
+  booth.byte_received(200, 0.3);
+  EXPECT_FALSE(booth.robot_count());
   booth.step(2.1);
   ASSERT_EQ(judge.calls.size(), 1u);
   EXPECT_EQ(judge.calls[0].robot, 5);
+  EXPECT_EQ(judge.calls[0].count, -1);
+  EXPECT_EQ(booth.bad_count_bytes(), 0);
   booth.byte_received(9, 2.2);  // ignored after the verdict
   EXPECT_EQ(booth.robot_id(), 5);
   EXPECT_EQ(port.now(2), TAM_ROBOT_RIGHT);

@@ -1,5 +1,5 @@
 #pragma once
-// The settings of a task-sequencing experiment (Mark I now, Mark II later).
+// The settings of a task-sequencing experiment (Mark I and Mark II).
 
 namespace tsswarm::experiment {
 

@@ -10,9 +10,12 @@ class TaskJudge {
  public:
   virtual ~TaskJudge() = default;
   // Robot `robot_id` has stayed in TAM `tam` for the whole task duration and
-  // so performed the task at time `t_s`. Returns the byte the booth repeats
-  // to it until it leaves (a TAM_ROBOT_* value of protocol/tam_robot.h).
-  virtual std::uint8_t task_completed(int tam, std::uint8_t robot_id, double t_s) = 0;
+  // so performed the task at time `t_s`. `count` is the number of tasks the
+  // robot said it had already done in its current attempt (its Mark II count
+  // byte, 0..m-1), or -1 from a booth without count bytes (Mark I). Returns
+  // the byte the booth repeats to it until it leaves (a TAM_ROBOT_* value of
+  // protocol/tam_robot.h).
+  virtual std::uint8_t task_completed(int tam, std::uint8_t robot_id, int count, double t_s) = 0;
 };
 
 }  // namespace tsswarm::experiment
