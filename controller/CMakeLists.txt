@@ -5,7 +5,9 @@ add_library(tsswarm_controller
   src/mark1_controller.cpp
   src/mark1_perception.cpp
   src/mark1_runner.cpp
+  src/mark2_guardian.cpp
   src/mark1_message.cpp
+  src/mark2_search.cpp
   src/random_walk.cpp
 )
 add_library(tsswarm::controller ALIAS tsswarm_controller)

@@ -37,6 +37,14 @@ Message Mark1Controller::State::chain_message() const {
   m.link_no = link_no;
   m.est = est;
   m.tail = role == Role::tail;
+  if (mk2) {
+    // The ring state relayed from the predecessor; "nothing yet" before
+    // anything was heard (ELECT with M4PI 1, which no guardian sends).
+    m.elect = relay.valid ? relay.elect : true;
+    m.m4pi = relay.valid ? relay.m4pi : 1;
+    m.solved = relay.valid && relay.solved;
+    m.source_id = relay.valid ? relay.source_id : 0;
+  }
   return m;
 }
 
@@ -64,8 +72,10 @@ const Heard* Mark1Controller::State::predecessor() const {
 const Heard* Mark1Controller::State::successor() const {
   if (const Heard* s = find_member(brn, mark1::next_link_no(link_no))) return s;
   // The guardian that closed the branch.
-  for (const auto& h : per.heard)
-    if (h.from == Sender::guardian && h.msg.est && h.msg.brn == brn + 1 && h.range_cm < 40.0) return &h;
+  for (const auto& h : per.heard) {
+    if (h.from != Sender::guardian || h.range_cm >= 40.0) continue;
+    if (mk2 ? h.msg.id == closed_on : (h.msg.est && h.msg.brn == brn + 1)) return &h;
+  }
   return nullptr;
 }
 
@@ -76,6 +86,11 @@ bool Mark1Controller::State::tail_protocol(Message& m, double dir_bearing, bool 
   if (tres_id >= 0) {
     for (const auto& h : per.heard) {
       if (h.msg.id != tres_id || !h.msg.tail) continue;
+      // Mark II: it may have joined another branch (its T_ACK names the
+      // branch), and another branch's tail may be answering it too (its
+      // T_RES also carries the runner's ID with TAIL set).
+      if (mk2 && h.from == Sender::runner && h.msg.colour != brn + 1u) continue;
+      if (mk2 && h.from == Sender::tail && (h.msg.brn != brn || h.msg.req_res)) continue;
       if (h.from == Sender::runner || h.from == Sender::tail) return true;  // T_ACK
     }
     if (now <= tres_until) {
@@ -189,10 +204,12 @@ void Mark1Controller::State::guardian_step() {
 
 void Mark1Controller::State::link_step() {
   stop();
+  if (mk2) update_relay();
   if (!est) {
     for (const auto& h : per.heard) {
       const bool same_branch_link = (h.from == Sender::link || h.from == Sender::tail) && h.msg.brn == brn;
-      const bool closer = h.from == Sender::guardian && h.msg.est && h.msg.brn == brn + 1;
+      // Mark II: the last link establishes itself when it closes the branch.
+      const bool closer = !mk2 && h.from == Sender::guardian && h.msg.est && h.msg.brn == brn + 1;
       if ((same_branch_link || closer) && h.msg.est) est = true;
     }
   }
@@ -275,12 +292,18 @@ void Mark1Controller::State::link_step() {
 
 void Mark1Controller::State::tail_step() {
   stop();
+  if (mk2) {
+    update_relay();
+    check_contacts();
+  }
   Message m = chain_message();
 
-  // A guardian not yet in the chain: close the branch on it.
+  // A guardian not yet in the chain (Mark II: that no branch has reached yet,
+  // other than our own branch's origin): close the branch on it.
   if (!closing) {
     for (const auto& h : per.heard)
-      if (h.from == Sender::guardian && !h.msg.chain && h.seen && h.range_cm < p.guardian_detect_cm) {
+      if (h.from == Sender::guardian && (mk2 ? (!h.msg.est && h.msg.brn != brn) : !h.msg.chain) && h.seen &&
+          h.range_cm < p.guardian_detect_cm) {
         closing = true;
         closing_guardian = h.msg.id;
         mode_since = now;
@@ -289,17 +312,28 @@ void Mark1Controller::State::tail_step() {
       }
   }
   if (closing) {
-    for (const auto& h : per.heard)
-      if (h.from == Sender::guardian && h.msg.id == closing_guardian && h.msg.est && h.msg.brn == brn + 1) {
+    for (const auto& h : per.heard) {
+      // Mark I: the guardian's BRN tells it took our branch. Mark II: its
+      // acknowledgement, a T_RES addressed to us; a guardian established
+      // without it took another branch's tail: give up closing on it.
+      const bool taken = mk2 ? (h.msg.req_res && h.msg.id == dev.robot_id)
+                             : (h.msg.id == closing_guardian && h.msg.est && h.msg.brn == brn + 1);
+      if (mk2 && h.msg.id == closing_guardian && h.msg.est && !h.msg.req_res && now - mode_since > 3.0) {
+        closing = false;
+        break;
+      }
+      if (h.from == Sender::guardian && taken) {
         role = Role::link;
         est = true;
         closing = false;
+        closed_on = closing_guardian;
         out_all = chain_message();
         return;
       }
-    if (now - mode_since > kCloseTimeoutS) {
+    }
+    if (closing && now - mode_since > kCloseTimeoutS) {
       closing = false;
-    } else {
+    } else if (closing) {
       // Close up to the guardian first, so that the branch has no gap there.
       for (const auto& h : per.heard)
         if (h.from == Sender::guardian && h.msg.id == closing_guardian && h.seen &&
@@ -309,6 +343,16 @@ void Mark1Controller::State::tail_step() {
         }
       m.req_res = true;  // handover request: T_RES addressed to the guardian
       m.id = static_cast<std::uint8_t>(closing_guardian);
+      if (mk2) {
+        // Mark II: who asks, for the acknowledgement, in a ring state that
+        // means "nothing" (ELECT, M4PI 1): the guardian reads its new
+        // predecessor from this very message, and the tail's own ID must
+        // never pass for an election candidate.
+        m.elect = true;
+        m.m4pi = 1;
+        m.solved = false;
+        m.source_id = dev.robot_id;
+      }
       out_all = m;
       return;
     }
@@ -349,9 +393,9 @@ void Mark1Controller::State::tail_step() {
   bool moving = false;
   if (pred && in_place && now - last_join_t > p.tail_join_timeout_s && tres_id < 0) {
     const double period = p.tail_sweep_move_s + p.tail_sweep_pause_s;
-    const double phase = period > 0 ? std::fmod(now - sweep_phase_t, period) : 0.0;
+    const double sweep_at = period > 0 ? std::fmod(now - sweep_phase_t, period) : 0.0;
     const double around = mark1::wrap_pi(odo_heading + pred->angle_rad + mark1::kPi);
-    if (phase < p.tail_sweep_move_s) {
+    if (sweep_at < p.tail_sweep_move_s) {
       const V2 u = pred->pos * (-1.0 / std::max(pred->distance_cm, 1.0));  // predecessor -> tail
       v = mark1::rot90_ccw(u) * sweep_sign;
       moving = true;

@@ -43,6 +43,9 @@ void require(bool ok, const char* what) {
 
 void validate(const Mark1Params& p) {
   require(p.tasks >= 3 && p.tasks <= mark1::kMaxCnd, "tasks (m) must be 3..7");
+  require(p.variant != Variant::mark2 || p.tasks <= mark1::kMaxTag + 1,
+          "Mark II sequences 3 or 4 tasks (the link message's 2-bit branch tag tells 4 branches apart)");
+  require(p.branch_contact_cm >= 0, "branch_contact_cm must be >= 0");
   require(p.max_branch_links >= 0 && p.max_branch_links <= mark1::kMaxLinkNo,
           "max_branch_links must be 0..31 (0 = no limit; link numbers wrap after 31)");
   require(p.speed_cm_s > 0 && p.speed_cm_s <= hal::kMaxWheelSpeedCmS, "speed_cm_s must be in (0, 12.9]");
@@ -65,7 +68,13 @@ void validate(const Mark1Params& p) {
 
 }  // namespace
 
-Mark1Controller::State::State(const hal::RobotDevices& d, const Mark1Params& params) : dev(d), p(params) {}
+Mark1Controller::State::State(const hal::RobotDevices& d, const Mark1Params& params)
+    : dev(d),
+      p(params),
+      mk2(params.variant == Variant::mark2),
+      layout(mk2 ? mark1::Layout::mark2 : mark1::Layout::mark1) {
+  per.layout = layout;
+}
 
 Mark1Controller::Mark1Controller(const hal::RobotDevices& dev, const Mark1Params& p) {
   validate(p);
@@ -86,6 +95,26 @@ int Mark1Controller::link_number() const { return s_->link_no; }
 bool Mark1Controller::established() const { return s_->role == Role::guardian ? s_->g_est : s_->est; }
 bool Mark1Controller::chain_complete() const { return s_->complete; }
 bool Mark1Controller::acting_as_tail() const { return s_->g_tail; }
+Variant Mark1Controller::variant() const { return s_->p.variant; }
+Mark1Controller::Mark2Phase Mark1Controller::mark2_phase() const { return s_->phase; }
+int Mark1Controller::mark2_label() const { return s_->label; }
+bool Mark1Controller::mark2_leader() const { return s_->leader; }
+long Mark1Controller::mark2_switches() const { return s_->search ? s_->search->switches() : 0; }
+int Mark1Controller::mark2_upi() const { return s_->search ? s_->search->upi() : -1; }
+int Mark1Controller::mark2_m4pi() const {
+  if (s_->role == Role::runner) return s_->rs.m4pi;
+  return s_->search ? s_->search->m4pi() : -1;
+}
+bool Mark1Controller::mark2_solved() const { return s_->search && s_->search->solved(); }
+int Mark1Controller::branch_contacts() const { return s_->contacts; }
+Mark1Controller::RingState Mark1Controller::mark2_ring_state() const {
+  if (!s_->mk2 || s_->role == Role::runner) return {};
+  if (s_->role == Role::guardian) {
+    const auto m = s_->guardian_ring_message();
+    return {true, m.elect, m.m4pi, m.solved, m.source_id};
+  }
+  return {s_->relay.valid, s_->relay.elect, s_->relay.m4pi, s_->relay.solved, s_->relay.source_id};
+}
 hal::Colour Mark1Controller::task_colour() const {
   return s_->role == Role::guardian ? mark1::colour_from_code(s_->colour) : hal::Colour::off;
 }
@@ -100,7 +129,7 @@ void Mark1Controller::State::step() {
   dir_emitter = -1;
   switch (role) {
     case Role::runner: runner_step(); break;
-    case Role::guardian: guardian_step(); break;
+    case Role::guardian: mk2 ? guardian_step_mark2() : guardian_step(); break;
     case Role::link: link_step(); break;
     case Role::tail: tail_step(); break;
   }
@@ -130,9 +159,9 @@ void Mark1Controller::State::act() {
     dev.rab_tx.silence();
     return;
   }
-  const auto all = mark1::encode(*out_all);
+  const auto all = mark1::encode(*out_all, layout);
   if (out_dir && dir_emitter >= 0) {
-    const auto dir = mark1::encode(*out_dir);
+    const auto dir = mark1::encode(*out_dir, layout);
     for (int e = 0; e < hal::kRabEmitterCount; ++e) dev.rab_tx.send_on(e, e == dir_emitter ? dir : all);
   } else {
     dev.rab_tx.send_all(all);

@@ -67,7 +67,7 @@ void Perception::update(std::span<const hal::RabPacket> packets, std::span<const
   // RAB: decode, then match each chain member's message with a camera robot
   // of its role colour by bearing, one to one, smallest bearing error first.
   for (const auto& pk : packets) {
-    const auto m = decode(pk.data);
+    const auto m = decode(pk.data, layout);
     if (!m || !(pk.range_cm >= 0) || !std::isfinite(pk.bearing_rad)) {
       ++foreign_packets;
       continue;

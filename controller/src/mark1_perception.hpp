@@ -60,7 +60,8 @@ struct Perception {
   std::vector<Heard> heard;     // in arrival order
   std::vector<Seen> robots;     // lit robots (role colours), nearest first
   std::vector<Seen> tams;       // TAM LEDs (task colours), nearest first
-  int foreign_packets = 0;      // payloads that are not Mark I messages
+  int foreign_packets = 0;      // payloads that are not messages of `layout`
+  Layout layout = Layout::mark1;  // the variant's message layout
 
   // Clears and refills from this step's readings.
   void update(std::span<const hal::RabPacket> packets, std::span<const hal::Blob> blobs);

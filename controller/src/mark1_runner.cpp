@@ -48,6 +48,8 @@ void Mark1Controller::State::start_approach(std::uint8_t code, int guardian) {
   backoff_until = 0;
   axis_known = false;
   feedback.reset();
+  tam_verdict.reset();
+  heard_working = false;
   set_mode(RunnerMode::approach);
   approach_step();
 }
@@ -85,8 +87,13 @@ void Mark1Controller::State::explore() {
     if (now < ntf_until) {
       Message m = runner_message();
       m.dir_feed = ntf_feed;
-      m.cnd_cnt = static_cast<std::uint8_t>(ntf_cnt);
       m.colour = ntf_colour;  // addressed to the guardian of that task
+      if (mk2) {  // SEQ_NTF: the verdict on the candidate we tested
+        m.seq_ntf = true;
+        m.m4pi = static_cast<std::uint8_t>(ntf_m4pi);
+      } else {
+        m.cnd_cnt = static_cast<std::uint8_t>(ntf_cnt);
+      }
       out_all = m;
     } else {
       ntf_pending = false;
@@ -178,9 +185,17 @@ bool Mark1Controller::State::consider_tail_join() {
 bool Mark1Controller::State::consider_guardians() {
   for (const auto& h : per.heard) {
     if (h.from != Sender::guardian || !h.seen || h.range_cm > kGuardianContactCm) continue;
+    // Mark II: every guardian of the search we pass tells us of a switch
+    // (restart from CNT = 0), even the one we have just dealt with.
+    bool perform = false;
+    if (mk2) {
+      if (h.msg.elect) continue;  // no search yet: nothing to do here
+      perform = rs.at_guardian(h.msg.m4pi, h.msg.cnd_cnt) == mark2::RunnerSearch::Visit::perform;
+      cnt = rs.cnt;
+    }
     if (h.msg.id == ignore_guardian || h.msg.inh) continue;
     const int cnd_g = h.msg.cnd_cnt;
-    const bool perform = (h.msg.conf && cnd_g == cnt) || (!h.msg.conf && cnd_g <= cnt);
+    if (!mk2) perform = (h.msg.conf && cnd_g == cnt) || (!h.msg.conf && cnd_g <= cnt);
     if (!perform) {
       // Skip: revolve around it (follow) and leave it be.
       ignore_guardian = h.msg.id;
@@ -271,6 +286,10 @@ void Mark1Controller::State::acknowledge_step() {
   }
   Message m = runner_message();
   m.tail = true;  // T_ACK
+  // Mark II: several tails recruit at once, and two may answer the same
+  // T_REQ; the T_ACK names the branch joined (COLOR = tag + 1) so that only
+  // that branch's tail hands over.
+  if (mk2) m.colour = static_cast<std::uint8_t>(join_brn + 1u);
   out_all = m;
 }
 
@@ -470,6 +489,14 @@ void Mark1Controller::State::in_tam_step() {
     fresh = true;
     if (b == TAM_ROBOT_RIGHT) feedback = true;
     else if (b == TAM_ROBOT_WRONG) feedback = false;
+    if (mk2) {
+      // Mark II: DONE after the first m - 1 tasks of an attempt, the verdict
+      // after the m-th; the booth wants our CNT once it is WORKING.
+      if (b == TAM_ROBOT_DONE) feedback = true;
+      if (b == TAM_ROBOT_DONE || b == TAM_ROBOT_RIGHT || b == TAM_ROBOT_WRONG) tam_verdict = b;
+      if (b == TAM_ROBOT_WORKING) heard_working = true;
+      if (b == TAM_ROBOT_HELLO) heard_working = false;
+    }
   }
   if (fresh) mode_since = now;
   if (feedback) {
@@ -482,7 +509,10 @@ void Mark1Controller::State::in_tam_step() {
     set_mode(RunnerMode::exit);
     return exit_step();
   }
-  dev.tam_link.send_byte(dev.robot_id);
+  if (mk2 && heard_working)
+    dev.tam_link.send_byte(tam_robot_count_byte(dev.robot_id, static_cast<std::uint8_t>(rs.cnt)));
+  else
+    dev.tam_link.send_byte(dev.robot_id);
 }
 
 // Leaving the TAM: the robot drove in straight, so the way out is the
@@ -515,7 +545,19 @@ void Mark1Controller::State::exit_step() {
   }
   if (out || (now - mode_since > kExitTimeoutS)) {
     if (approach_unattended) return become_guardian(feedback.value_or(false));
-    if (feedback) {
+    if (mk2 && tam_verdict) {
+      if (*tam_verdict == TAM_ROBOT_DONE) {
+        rs.task_done();
+      } else {  // the verdict on the whole sequence: tell the last guardian
+        ntf_pending = true;
+        ntf_feed = *tam_verdict == TAM_ROBOT_RIGHT;
+        ntf_m4pi = rs.m4pi;
+        ntf_colour = approach_colour;
+        ntf_until = now + p.g_ntf_s;
+        rs.verdict();
+      }
+      cnt = rs.cnt;
+    } else if (!mk2 && feedback) {
       ntf_pending = true;
       ntf_feed = *feedback;
       if (*feedback) ++cnt;
@@ -539,6 +581,31 @@ void Mark1Controller::State::exit_step() {
 }
 
 void Mark1Controller::State::become_guardian(bool positive) {
+  if (mk2) {
+    // Mark II: no feedback yet, so no guardian can tell it is first: every
+    // guardian starts a branch at once (its tag is its colour - 1) and
+    // stands for election with its own ID.
+    role = Role::guardian;
+    colour = approach_colour;
+    cnd = 0;
+    conf = false;
+    in_chain = true;
+    g_est = false;
+    g_tail = true;
+    complete = false;
+    brn = static_cast<std::uint8_t>((colour - 1u) & 0x3u);
+    link_no = 0;
+    last_join_t = now;
+    tres_id = -1;
+    phase = Mark2Phase::election;
+    elect_max = dev.robot_id;
+    leader = false;
+    label = -1;
+    search.reset();
+    in_tag = -1;
+    stop();
+    return;
+  }
   role = Role::guardian;
   cnd = positive ? 0 : 1;
   conf = positive;

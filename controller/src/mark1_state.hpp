@@ -9,6 +9,7 @@
 
 #include "mark1_perception.hpp"
 #include "tsswarm/controller/mark1_controller.hpp"
+#include "tsswarm/controller/mark2_search.hpp"
 
 namespace tsswarm::controller {
 
@@ -107,6 +108,40 @@ struct Mark1Controller::State {
   int sweep_stalls = 0;          // tail: move phases in a row without headway
   double last_dir = mark1::kPi;  // tail: bearing of the T_DIR sector
 
+  // ---- Mark II (docs/controller-mark2.md)
+  bool mk2 = false;  // p.variant == mark2
+  mark1::Layout layout = mark1::Layout::mark1;
+  // Links and tails: the ring state last heard from the ring predecessor,
+  // re-sent every step until it changes (a relay never depends on one packet).
+  struct Relay {
+    bool valid = false;
+    bool elect = true;
+    std::uint8_t m4pi = 0;
+    bool solved = false;
+    std::uint8_t source_id = 0;
+  };
+  Relay relay;
+  // Guardian.
+  Mark2Phase phase = Mark2Phase::election;
+  std::uint8_t elect_max = 0;  // largest ID heard in the election (own ID at first)
+  bool leader = false;
+  int label = -1;
+  std::optional<mark2::GuardianSearch> search;
+  int in_tag = -1;             // the branch that closed on this guardian ...
+  std::uint8_t in_link_no = 0; // ... and its last member: the ring predecessor
+  int ack_id = -1;             // the tail accepted: acknowledged (T_RES to it) until ack_until
+  double ack_until = 0;
+  // Link (the former tail): the guardian its branch closed on.
+  int closed_on = -1;
+  // Tail: contacts with members of another branch.
+  int contacts = 0;
+  bool in_contact = false;
+  // Runner.
+  mark2::RunnerSearch rs;
+  int ntf_m4pi = 0;
+  bool heard_working = false;
+  std::optional<std::uint8_t> tam_verdict;  // DONE / RIGHT / WRONG byte
+
   // ---- steps
   void step();
   void sense();
@@ -114,6 +149,10 @@ struct Mark1Controller::State {
 
   void runner_step();
   void guardian_step();
+  void guardian_step_mark2();
+  void update_relay();
+  void check_contacts();
+  mark1::Message guardian_ring_message() const;
   void link_step();
   void tail_step();
 

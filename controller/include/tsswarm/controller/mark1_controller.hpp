@@ -50,6 +50,32 @@ class Mark1Controller final : public hal::Controller {
   bool acting_as_tail() const;  // guardian acting as the tail of a new branch
   hal::Colour task_colour() const;  // guardian: colour of the guarded task (off otherwise)
 
+  // Mark II (docs/controller-mark2.md). Guardian: where it is in the
+  // election / labelling / search, its label (0 = a, ..., -1 before
+  // labelling), whether it elected itself, the search's switches, UPI, M4PI
+  // and SOLVED. Runner: the M4PI it follows (-1 none). Tail: contacts with
+  // another branch (merging). Meaningless in Mark I.
+  enum class Mark2Phase : std::uint8_t { election, labelling, search };
+  Variant variant() const;
+  Mark2Phase mark2_phase() const;
+  int mark2_label() const;
+  bool mark2_leader() const;
+  long mark2_switches() const;
+  int mark2_upi() const;
+  int mark2_m4pi() const;
+  bool mark2_solved() const;
+  int branch_contacts() const;
+  // The ring state the robot sends (Mark II guardians, links and tails):
+  // valid = false while a link has heard nothing from its predecessor.
+  struct RingState {
+    bool valid = false;
+    bool elect = true;
+    int m4pi = 0;
+    bool solved = false;
+    int source_id = 0;
+  };
+  RingState mark2_ring_state() const;
+
   struct State;  // the whole state machine (mark1_state.hpp)
 
  private:

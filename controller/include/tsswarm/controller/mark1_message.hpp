@@ -19,6 +19,41 @@
 //   COLOR          DATA[3][5:3]   guardian
 //   GUA            DATA[3][6]     guardian
 // DATA[1][7] and DATA[3][7] are unused in Mark I and must be 0.
+//
+// The Mark II layout (thesis Fig 4.4) is the same codec with Layout::mark2.
+// Fig 4.4 moves GUA to DATA[2][7], adds ELECT DATA[1][7], M4PI DATA[1][4:3],
+// CND DATA[2][2:0], the runner's sequence notification SEQ_NTF DATA[1][6]
+// (feedback in FEED DATA[1][1]) and SOURCE_ID DATA[3][7:0]; "all other fields
+// as in Mark I". Where those collide with Mark I fields, the sender type
+// decides (docs/controller-mark2.md, "Message layout"):
+//
+//   field          bits                        sent by
+//   ID             DATA[0][7:0]                all (relays overwrite it)
+//   T_REQ / T_RES  DATA[1][0]                  runner / tail, guardian as tail
+//   T_DIR / FEED   DATA[1][1]                  tail, guardian as tail / runner
+//   TAIL           DATA[1][2]                  tail, guardian as tail; runner T_ACK
+//   M4PI           DATA[1][4:3]                guardian, links (relay); runner
+//                                              in SEQ_NTF: the candidate tested
+//   INH            DATA[1][5]                  runner, guardian (Mark I's bit 3
+//                                              is M4PI's now)
+//   TAG bit 0      DATA[1][5]                  links: branch tag (origin's COLOR-1)
+//   SEQ_NTF        DATA[1][6]                  runner
+//   SOLVED         DATA[1][6]                  guardian, links (relay): the
+//                                              search has found the sequence
+//   ELECT          DATA[1][7]                  guardian, links (relay)
+//   CND            DATA[2][2:0]                guardian
+//   COLOR          DATA[2][5:3]                guardian (Mark I's CHAIN bit:
+//                                              every Mark II guardian is in chain)
+//   LNK_NO         DATA[2][4:0]                links
+//   TAG bit 1      DATA[2][5]                  links
+//   EST            DATA[2][6]                  guardian, links
+//   GUA            DATA[2][7]                  guardian
+//   SOURCE_ID      DATA[3][7:0]                guardian, links (relay)
+//   CNT / COLOR    DATA[3][2:0] / DATA[3][5:3] runner (as in Mark I)
+//
+// A Mark II guardian has no BRN and no CONF; decode() sets its `brn` to its
+// branch tag (COLOR - 1) and `chain` to 1, so that the chain code reads
+// branches alike in both variants.
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -33,6 +68,10 @@ inline constexpr int kMaxBrn = 7;      // 3 bits
 inline constexpr int kMaxLinkNo = 31;  // 5 bits
 inline constexpr int kMaxCnd = 7;      // 3 bits (m <= 7)
 inline constexpr int kMaxColour = 7;   // 3 bits
+inline constexpr int kMaxM4pi = 3;     // 2 bits (Mark II)
+inline constexpr int kMaxTag = 3;      // 2 bits (Mark II branch tag)
+
+enum class Layout : std::uint8_t { mark1, mark2 };
 
 struct Message {
   std::uint8_t id = 0;
@@ -48,6 +87,12 @@ struct Message {
   std::uint8_t cnd_cnt = 0;  // guardian's CND / runner's CNT, 0..7
   std::uint8_t colour = 0;   // guardian: task colour code, 0..7 (colour_code())
   bool gua = false;        // guardian message
+  // Mark II only (0 / false in Mark I)
+  bool elect = false;          // ELECT: leader election / labelling message
+  std::uint8_t m4pi = 0;       // M4PI, 0..3
+  bool seq_ntf = false;        // runner: sequence notification (FEED = right)
+  bool solved = false;         // guardian, links: the search is over
+  std::uint8_t source_id = 0;  // SOURCE_ID: originating guardian (relayed)
 
   friend bool operator==(const Message&, const Message&) = default;
 };
@@ -59,11 +104,14 @@ class FieldRangeError : public std::invalid_argument {
 };
 
 // Packs the fields. Throws FieldRangeError if brn > 7, link_no > 31,
-// cnd_cnt > 7 or colour > 7.
-hal::RabPayload encode(const Message& m);
-// Unpacks a payload; nullopt if a bit unused in Mark I (DATA[1][7], DATA[3][7])
-// is set, i.e. the payload is not a Mark I message.
-std::optional<Message> decode(const hal::RabPayload& p);
+// cnd_cnt > 7 or colour > 7; with Layout::mark2 also if m4pi > 3, a link's
+// brn (branch tag) > 3, or a field is set that the sender type does not
+// carry in Mark II (a Mark I field such as BRN or CONF, ELECT from a runner).
+hal::RabPayload encode(const Message& m, Layout layout = Layout::mark1);
+// Unpacks a payload; nullopt if it is not a message of `layout`: Mark I, a
+// bit unused in Mark I (DATA[1][7], DATA[3][7]) is set; Mark II, a runner
+// message with DATA[2] != 0, ELECT set, or DATA[3][7:6] set.
+std::optional<Message> decode(const hal::RabPayload& p, Layout layout = Layout::mark1);
 
 // Task colours as 3-bit codes: red 1, green 2, blue 3, orange 4, white 5;
 // 0 = none (off, and the role colours cyan, yellow, magenta, which no task

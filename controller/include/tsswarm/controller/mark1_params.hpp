@@ -5,8 +5,14 @@
 
 namespace tsswarm::controller {
 
+// Mark I (feedback after every task, §3.3) or Mark II (feedback only after a
+// whole sequence, §4.1): variants of one controller sharing every mechanism
+// they have in common (docs/controller-mark2.md).
+enum class Variant : std::uint8_t { mark1, mark2 };
+
 struct Mark1Params {
-  int tasks = 3;  // m, 3..7: number of tasks (TAMs) to sequence
+  Variant variant = Variant::mark1;
+  int tasks = 3;  // m: number of tasks (TAMs) to sequence, 3..7 in Mark I, 3..4 in Mark II
 
   // Motion
   double speed_cm_s = 8.0;          // forward speed of runners (walk, follow)
@@ -50,6 +56,9 @@ struct Mark1Params {
   double inhibition_leave_probability = 0.3;  // inhibited runner leaves instead of waiting
   double inhibition_timeout_s = 5.0;          // resume after this long without INH
   double inhibition_range_cm = 30.0;          // INH heard closer than this inhibits
+
+  // Mark II
+  double branch_contact_cm = 20.0;  // a tail this close to another branch's member reports a contact (merging)
 };
 
 }  // namespace tsswarm::controller
