@@ -4,6 +4,8 @@
   plot-results.py rtd FILE.jsonl... -o rtd.png        run-time distributions
   plot-results.py success GRIDDIR -o success.png      success ratio vs swarm size
   plot-results.py members GRIDDIR -o members.png      chain members vs arena side
+  plot-results.py chain FILE.jsonl... -o chain.png     RTD of chain completion and 1st sequence (Fig 4.9)
+  plot-results.py branches FILE.jsonl... -o br.png     robots per branch of Mark II loops (Fig 4.10)
 
 FILE is a results file of `tsswarm batch` or `tsswarm grid` (JSON lines, or
 CSV with its .header.json sidecar); GRIDDIR is the folder a grid wrote
@@ -297,6 +299,86 @@ def cmd_rtd(args):
     return 0
 
 
+def finite_field(records, key):
+    """The finite numeric values of `key` over the records."""
+    out = []
+    for r in records:
+        t = r.get(key)
+        if isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t):
+            out.append(float(t))
+    return out
+
+
+def cmd_chain(args):
+    """Fig 4.9: per results file, the RTD of the chain's completion (Mark II:
+    the loop closed) dashed and of the first correct sequence dotted."""
+    plt = pyplot() if args.output else None
+    sets = []
+    for path in args.files:
+        header, records = read_run_records(path)
+        k = len(records)
+        sets.append({"file": path, "label": label_of(path, header), "k": k, "cap_s": cap_of(header),
+                     "chain": [[t, v] for t, v in rtd_points(finite_field(records, "chain_complete_s"), k)],
+                     "first": [[t, v] for t, v in rtd_points(finite_times(records, 1), k)]})
+    if plt:
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        tmax = max([1.0] + [p[0] for e in sets for key in ("chain", "first") for p in e[key]])
+        for i, e in enumerate(sets):
+            colour = colours[i % len(colours)]
+            for key, style, what in (("chain", "--", "chain complete"), ("first", ":", "1st sequence")):
+                pts = e[key]
+                xs = [0.0] + [p[0] for p in pts] + [tmax]
+                ys = [0.0] + [p[1] for p in pts] + [pts[-1][1] if pts else 0.0]
+                ax.step(xs, ys, where="post", linestyle=style, color=colour, label=f"{e['label']}: {what}")
+        ax.set_xlim(0, tmax)
+        ax.set_ylim(0, 1.02)
+        if args.logx:
+            ax.set_xscale("symlog", linthresh=max(tmax / 1000.0, 1.0))
+        ax.set_xlabel("run time t [s]")
+        ax.set_ylabel("RTD(t)  (fraction of all runs)")
+        ks = ", ".join(str(e["k"]) for e in sets)
+        ax.set_title(args.title or f"chain completion and first sequence  (k = {ks})")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="lower right", fontsize="small")
+        save(fig, args.output)
+    if args.print:
+        print(json.dumps({"chain": sets}))
+    return 0
+
+
+def cmd_branches(args):
+    """Fig 4.10: per results file, the distribution of the number of robots in
+    each branch of the closed loop (Mark II records' branch_sizes: the links
+    of each branch when the loop closed), as box plots."""
+    plt = pyplot() if args.output else None
+    sets = []
+    for path in args.files:
+        header, records = read_run_records(path)
+        sizes = []
+        runs = 0
+        for r in records:
+            b = r.get("branch_sizes")
+            if isinstance(b, list) and b and r.get("chain_complete_s") is not None:
+                runs += 1
+                sizes.extend(int(x) for x in b if isinstance(x, int))
+        if not sizes:
+            raise InputError(f"{path}: no run with branch sizes (Mark II records whose loop closed)")
+        ss = sorted(sizes)
+        sets.append({"file": path, "label": label_of(path, header), "runs": runs, "branches": len(ss),
+                     "sizes": ss, "median": ss[len(ss) // 2] if len(ss) % 2 else (ss[len(ss) // 2 - 1] + ss[len(ss) // 2]) / 2})
+    if plt:
+        fig, ax = plt.subplots(figsize=(5.0, 4.2))
+        ax.boxplot([e["sizes"] for e in sets], labels=[e["label"] for e in sets])
+        ax.set_ylabel("links per branch")
+        ax.set_title(args.title or "robots per branch of the closed loop")
+        ax.grid(True, axis="y", alpha=0.3)
+        save(fig, args.output)
+    if args.print:
+        print(json.dumps({"branches": sets}))
+    return 0
+
+
 def grid_points(griddir):
     points = []
     for path in grid_files(griddir):
@@ -416,6 +498,15 @@ def parser():
     m.add_argument("griddir", metavar="GRIDDIR")
     common(m)
     m.set_defaults(func=cmd_members)
+    c = sub.add_parser("chain", help="RTD of chain completion and of the first sequence, per file (Fig 4.9)")
+    c.add_argument("files", nargs="+", metavar="FILE", help="results files (.jsonl)")
+    c.add_argument("--logx", action="store_true", help="logarithmic time axis (long caps)")
+    common(c)
+    c.set_defaults(func=cmd_chain)
+    b = sub.add_parser("branches", help="robots per branch of the Mark II loops, a box per file (Fig 4.10)")
+    b.add_argument("files", nargs="+", metavar="FILE", help="results files (.jsonl, Mark II)")
+    common(b)
+    b.set_defaults(func=cmd_branches)
     return p
 
 

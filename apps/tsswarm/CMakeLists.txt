@@ -9,6 +9,7 @@ add_library(tsswarm_app
   src/batch.cpp
   src/batch_summary.cpp
   src/chain_monitor.cpp
+  src/chain_monitor_mark2.cpp
   src/config_dump.cpp
   src/config_keys.cpp
   src/experiment.cpp
@@ -32,6 +33,7 @@ target_link_libraries(tsswarm_app
   PRIVATE tomlplusplus::tomlplusplus opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads)
 target_compile_definitions(tsswarm_app PRIVATE TSSWARM_VERSION="${PROJECT_VERSION}")
 tsswarm_warnings(tsswarm_app)
+tsswarm_pch(tsswarm_app JSON)  # nlohmann/json is in its public headers
 
 add_executable(tsswarm src/main.cpp)
 target_link_libraries(tsswarm PRIVATE tsswarm_app CLI11::CLI11)

@@ -73,7 +73,7 @@ TEST(ExperimentKeys, TamCountResolvesMinusOne) {
 }
 
 TEST(ExperimentKeys, BadValuesAreLocated) {
-  expect_error("[experiment]\nvariant = \"mark2\"\n", "experiment.variant", 2, "unknown experiment variant \"mark2\"");
+  expect_error("[experiment]\nvariant = \"mark3\"\n", "experiment.variant", 2, "unknown experiment variant \"mark3\"");
   expect_error("[experiment]\nvariant = 1\n", "experiment.variant", 2, "expected a string");
   expect_error("[experiment]\ntask_duration_s = 0\n", "experiment.task_duration_s", 2, "greater than 0");
   expect_error("[experiment]\ntask_duration_s = -2\n", "experiment.task_duration_s", 2, "greater than 0");
@@ -81,7 +81,7 @@ TEST(ExperimentKeys, BadValuesAreLocated) {
   expect_error("[experiment]\ntarget_sequences = 0\n", "experiment.target_sequences", 2, "between 1 and");
   expect_error("[experiment]\ntarget_sequences = 2.5\n", "experiment.target_sequences", 2, "expected an integer");
   expect_error("[experiment]\ntarget_sequence = 3\n", "experiment.target_sequence", 2, "did you mean 'target_sequences'");
-  expect_error("[controller]\ntype = \"mark2\"\n", "controller.type", 2, "\"mark1\"");
+  expect_error("[controller]\ntype = \"mark3\"\n", "controller.type", 2, "\"mark1\", \"mark2\"");
   expect_error("[experment]\n", "experment", 1, "did you mean 'experiment'");
 }
 
@@ -89,6 +89,19 @@ TEST(ExperimentKeys, TheMark1ControllerNeedsTheMark1Experiment) {
   expect_error("[controller]\ntype = \"mark1\"\n", "controller.type", 2, "needs experiment.variant = \"mark1\"");
   expect_error("[controller]\ntype = \"mark1\"\n[experiment]\nvariant = \"none\"\n", "controller.type", 2,
                "experiment.variant is \"none\"");
+}
+
+TEST(ExperimentKeys, TheMark2ControllerNeedsTheMark2Experiment) {
+  expect_error("[controller]\ntype = \"mark2\"\n[experiment]\nvariant = \"mark1\"\n", "controller.type", 2,
+               "needs experiment.variant = \"mark2\"");
+  EXPECT_NO_THROW(validate_experiment(parse("[controller]\ntype = \"mark2\"\n[experiment]\nvariant = \"mark2\"\n")));
+}
+
+TEST(ExperimentKeys, Mark2NeedsThreeOrFourTams) {
+  const std::string mk2 = "[controller]\ntype = \"mark2\"\n[experiment]\nvariant = \"mark2\"\n";
+  expect_error(mk2 + "[arena]\nsides = 10\ntams = 5\n", "arena.tams", 7, "3 or 4 tasks");
+  expect_error(mk2 + "[arena]\ntams = 2\n", "arena.tams", 6, "3 or 4 tasks");
+  EXPECT_NO_THROW(validate_experiment(parse(mk2 + "[arena]\nsides = 8\ntams = 4\n")));
 }
 
 TEST(ExperimentKeys, Mark1NeedsThreeToFiveTams) {

@@ -145,6 +145,25 @@ void check_grid(const std::string& file, const std::string& base, const std::arr
   }
 }
 
+// Table 4.1 (../shared/spec/ts-swarm.md, Experiments): Mark II.
+constexpr std::array<Setting, 5> kMark2_3 = {{{0.90, {20, 22, 25, 30, 35, 40, 45, 50}, 100000},
+                                              {1.27, {28, 31, 35, 42, 49, 56, 63, 70}, 100000},
+                                              {1.80, {40, 45, 50, 60, 70, 80, 90, 100}, 100000},
+                                              {2.55, {56, 63, 70, 84, 98, 112, 126, 140}, 100000},
+                                              {3.60, {80, 90, 100, 120, 140, 160, 180, 200}, 100000}}};
+constexpr std::array<Setting, 5> kMark2_4 = {{{0.66, {22, 24, 27, 32, 38, 43, 49, 54}, 100000},
+                                              {0.93, {30, 34, 38, 46, 53, 61, 68, 76}, 100000},
+                                              {1.32, {43, 49, 54, 65, 76, 86, 97, 108}, 100000},
+                                              {1.87, {61, 68, 76, 91, 106, 122, 137, 152}, 100000},
+                                              {2.64, {86, 97, 108, 130, 151, 173, 194, 216}, 100000}}};
+
+TEST(GridFile, Table41Grids) {
+  check_grid("mark2-3-scalability.toml", "mark2-3.toml", kMark2_3, false);
+  check_grid("mark2-3-robustness.toml", "mark2-3.toml", kMark2_3, true);
+  check_grid("mark2-4-scalability.toml", "mark2-4.toml", kMark2_4, false);
+  check_grid("mark2-4-robustness.toml", "mark2-4.toml", kMark2_4, true);
+}
+
 TEST(GridFile, Table34Grids) {
   check_grid("mark1-3-scalability.toml", "mark1-3.toml", kMark1_3, false);
   check_grid("mark1-3-robustness.toml", "mark1-3.toml", kMark1_3, true);

@@ -21,7 +21,7 @@ endforeach()
 set(_plot_test ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_results.py ${PROJECT_SOURCE_DIR}/scripts/plot-results.py)
 add_test(NAME component.scripts.plot_results.rtd COMMAND ${_plot_python} ${_plot_test} -k rtd)
 add_test(NAME component.scripts.plot_results.grid
-         COMMAND ${_plot_python} ${_plot_test} -k success -k members -k grid_errors)
+         COMMAND ${_plot_python} ${_plot_test} -k success -k members -k grid_errors -k mark2)
 add_test(NAME component.scripts.plot_results.command_line COMMAND ${_plot_python} ${_plot_test} -k command_line)
 set_tests_properties(component.scripts.plot_results.rtd component.scripts.plot_results.grid
                      component.scripts.plot_results.command_line

@@ -109,6 +109,45 @@ class PlotResults(unittest.TestCase):
         with self.assertRaises(ValueError):
             plot.rtd_points([1.0, 2.0], 1)
 
+    # --- Mark II: chain (Fig 4.9) and branches (Fig 4.10) ----------------
+    def mark2_runs(self):
+        runs = [run(0, 500, success=True), run(1, 900), run(2), run(3)]
+        for r, chain, sizes in zip(runs, (100.0, 300.0, 200.0, None), ([4, 5, 6], [3, 3, 8], [5, 5, 5], None)):
+            r["variant"] = "mark2"
+            r["chain_complete_s"] = chain
+            r["branch_sizes"] = sizes
+        return runs
+
+    def test_mark2_chain_rtd_print_and_png(self):
+        f = self.path("m2.jsonl")
+        write_jsonl(f, self.mark2_runs(), header("m2"))
+        png = self.path("chain.png")
+        code, out, err = call("chain", f, "-o", png, "--print")
+        self.assertEqual(code, 0, err)
+        self.assertTrue(is_png(png))
+        got = json.loads(out)["chain"][0]
+        self.assertEqual(got["k"], 4)
+        self.assertEqual(got["chain"], [[100.0, 0.25], [200.0, 0.5], [300.0, 0.75]])
+        self.assertEqual(got["first"], [[500.0, 0.25], [900.0, 0.5]])
+
+    def test_mark2_branches_print_and_png(self):
+        f = self.path("m2.jsonl")
+        write_jsonl(f, self.mark2_runs(), header("m2"))
+        png = self.path("branches.png")
+        code, out, err = call("branches", f, "-o", png, "--print")
+        self.assertEqual(code, 0, err)
+        self.assertTrue(is_png(png))
+        got = json.loads(out)["branches"][0]
+        self.assertEqual(got["runs"], 3)  # the run whose loop never closed has no sizes
+        self.assertEqual(got["sizes"], [3, 3, 4, 5, 5, 5, 5, 6, 8])
+        self.assertEqual(got["median"], 5)
+        # Mark I records have no branch sizes: a clear error.
+        g = self.path("m1.jsonl")
+        write_jsonl(g, FIVE, header())
+        code, out, err = call("branches", g, "--print")
+        self.assertEqual(code, 2)
+        self.assertIn("no run with branch sizes", err)
+
     # --- rtd --------------------------------------------------------------
     def test_rtd_print_and_png(self):
         f = self.path("b.jsonl")

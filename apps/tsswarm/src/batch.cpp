@@ -267,6 +267,21 @@ const std::optional<double>& RunRecord::time_to(int n) const {
   }
 }
 
+namespace {
+template <class J>
+void read_mark2(const J& j, RunRecord& r) {
+  r.labelled_s = opt_number(j, "labelled_s");
+  r.candidates_tested = opt_int(j, "candidates_tested");
+  r.branch_contacts = opt_int(j, "branch_contacts");
+  if (const auto it = j.find("branch_sizes"); it != j.end() && it->is_array()) {
+    std::vector<int> v;
+    for (const auto& x : *it)
+      if (x.is_number_integer()) v.push_back(x.template get<int>());
+    r.branch_sizes = v;
+  }
+}
+}  // namespace
+
 RunRecord record_from_results(std::uint64_t run, const json& results) {
   RunRecord r;
   r.run = run;
@@ -294,6 +309,7 @@ RunRecord record_from_results(std::uint64_t run, const json& results) {
   r.chain_complete_s = opt_number(*ts, "chain_complete_s");
   r.chain_members = opt_int(*ts, "chain_members");
   r.failure_cause = opt_string(*ts, "failure_cause");
+  if (const auto m2 = ts->find("mark2"); m2 != ts->end() && m2->is_object()) read_mark2(*m2, r);
   return r;
 }
 
@@ -319,6 +335,12 @@ ojson record_json(const RunRecord& r) {
   j["state_hash"] = r.state_hash;
   j["point"] = or_null(r.point);
   j["setting"] = or_null(r.setting);
+  if (r.variant && *r.variant == "mark2") {
+    j["labelled_s"] = or_null(r.labelled_s);
+    j["candidates_tested"] = or_null(r.candidates_tested);
+    j["branch_sizes"] = r.branch_sizes ? ojson(*r.branch_sizes) : ojson(nullptr);
+    j["branch_contacts"] = or_null(r.branch_contacts);
+  }
   return j;
 }
 
@@ -343,6 +365,7 @@ RunRecord record_from_json(const json& j) {
   r.wall_time_s = opt_number(j, "wall_time_s").value_or(0.0);
   r.state_hash = opt_string(j, "state_hash").value_or("");
   r.point = opt_string(j, "point");
+  read_mark2(j, r);
   r.setting = opt_int(j, "setting");
   return r;
 }

@@ -10,7 +10,11 @@ using controller::Role;
 
 ChainMonitor::ChainMonitor(int m, std::span<const controller::Mark1Controller* const> robots,
                            std::vector<hal::Colour> hidden)
-    : m_(m), robots_(robots.begin(), robots.end()), hidden_(std::move(hidden)) {}
+    : m_(m), robots_(robots.begin(), robots.end()), hidden_(std::move(hidden)) {
+  for (const auto* c : robots_)
+    if (c && c->variant() == controller::Variant::mark2) is_mark2_ = true;
+  mk2_.agreement_bound_s = kAgreementBoundS;
+}
 
 void ChainMonitor::after_step(const sim::World& w) {
   const double t = w.time_s();
@@ -38,6 +42,7 @@ void ChainMonitor::after_step(const sim::World& w) {
       two_guardians = true;
       what = std::string("two guardians of the ") + std::string(hal::colour_name(col)) + " task";
     }
+    if (is_mark2_) continue;  // Mark II: after_step_mark2
     if (c->established())  // closed branch BRN - 1: BRN branches are established
       max_branches_ = std::max(max_branches_, c->branch());
     if (c->chain_complete() && !chain_complete_s_) chain_complete_s_ = t;
@@ -51,11 +56,12 @@ void ChainMonitor::after_step(const sim::World& w) {
       }
     }
   }
+  const bool mk2_violation = is_mark2_ && after_step_mark2(t, what);
   ++inv_.steps_checked;
   inv_.two_tails_steps += two_tails;
   inv_.two_guardians_steps += two_guardians;
   inv_.contradicting_steps += contradiction;
-  if ((two_tails || two_guardians || contradiction) && inv_.first_violation.empty()) {
+  if ((two_tails || two_guardians || contradiction || mk2_violation) && inv_.first_violation.empty()) {
     char buf[48];
     std::snprintf(buf, sizeof buf, "t = %.1f s: ", t);
     inv_.first_violation = buf + what;
@@ -70,9 +76,32 @@ void ChainMonitor::fill(const sim::World& w, TaskSequencingReport& report) const
   report.chain_members = members;
   report.chain_complete_s = chain_complete_s_;
   report.invariants = inv_;
+  if (is_mark2_) {
+    Mark2Report r = mk2_;
+    if (r.branch_sizes.empty()) r.branch_sizes = branch_sizes();
+    for (const auto* c : robots_)
+      if (c) r.branch_contacts += c->branch_contacts();
+    for (const auto* c : robots_)
+      if (c && c->role() == Role::guardian && c->mark2_leader()) r.final_upi = c->mark2_upi();
+    r.hidden_upi = hidden_upi();
+    report.mark2 = r;
+  }
   if (report.success) return;
-  char buf[160];
-  if (guardians_ < m_) {
+  char buf[200];
+  if (is_mark2_ && guardians_ >= m_ && !mk2_.labelled_s) {
+    int reached = 0;
+    for (const auto* c : robots_)
+      if (c && c->role() == Role::guardian && c->established()) ++reached;
+    if (!mk2_.loop_closed_s)
+      std::snprintf(buf, sizeof buf, "loop not closed: %d of %d guardians reached by a branch; %d branch contacts",
+                    reached, m_, report.mark2->branch_contacts);
+    else
+      std::snprintf(buf, sizeof buf, "loop closed at %.0f s but the labelling did not finish (fewer guardians on the loop than tasks?)",
+                    *mk2_.loop_closed_s);
+  } else if (is_mark2_ && guardians_ >= m_ && report.sequences() == 0) {
+    std::snprintf(buf, sizeof buf, "loop closed at %.0f s, labelled at %.0f s; %d candidates tested, no correct sequence before the cap",
+                  mk2_.loop_closed_s.value_or(-1), *mk2_.labelled_s, mk2_.candidates_tested);
+  } else if (guardians_ < m_) {
     std::snprintf(buf, sizeof buf, "no chain: only %d of %d tasks have a guardian", guardians_, m_);
   } else if (!chain_complete_s_) {
     std::snprintf(buf, sizeof buf, "chain not complete: %d of %d branches established", max_branches_, m_ - 1);

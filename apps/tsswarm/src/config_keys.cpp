@@ -110,6 +110,9 @@ const std::array kKeys = {
     KeySpec{"mark1.inhibition_timeout_s", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.inhibition_timeout_s)},
     KeySpec{"mark1.inhibition_range_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.inhibition_range_cm)},
 
+    // [mark2]: what only Mark II has; Mark II shares every [mark1] key.
+    KeySpec{"mark2.branch_contact_cm", KeyKind::real, KeyCheck::non_negative, TSSWARM_FIELD(double, mark1.branch_contact_cm)},
+
     KeySpec{"experiment.variant", KeyKind::text, KeyCheck::experiment_variant,
             TSSWARM_FIELD(std::string, experiment_variant)},
     KeySpec{"experiment.task_duration_s", KeyKind::real, KeyCheck::duration,
@@ -120,8 +123,8 @@ const std::array kKeys = {
 
 #undef TSSWARM_FIELD
 
-constexpr std::array<std::string_view, 10> kTables = {"arena",     "tam",    "swarm",      "rab",        "camera",
-                                                      "proximity", "ground", "controller", "experiment", "mark1"};
+constexpr std::array<std::string_view, 11> kTables = {"arena",  "tam",        "swarm",      "rab",   "camera", "proximity",
+                                                      "ground", "controller", "experiment", "mark1", "mark2"};
 constexpr std::array<std::string_view, 4> kPatchKeys = {"x_m", "y_m", "radius_m", "reflectance"};
 
 std::string format_number(double v) {
@@ -181,10 +184,10 @@ std::string check_text(KeyCheck c, const std::string& s) {
       if (!ok) return "may only hold letters, digits, '_', '-' and '.', as it names the output files (got \"" + s + "\")";
     }
   }
-  if (c == KeyCheck::controller_type && s != "random_walk" && s != "mark1")
-    return "unknown controller \"" + s + "\" (known: \"random_walk\", \"mark1\")";
-  if (c == KeyCheck::experiment_variant && s != "none" && s != "mark1")
-    return "unknown experiment variant \"" + s + "\" (known: \"none\", \"mark1\")";
+  if (c == KeyCheck::controller_type && s != "random_walk" && s != "mark1" && s != "mark2")
+    return "unknown controller \"" + s + "\" (known: \"random_walk\", \"mark1\", \"mark2\")";
+  if (c == KeyCheck::experiment_variant && s != "none" && s != "mark1" && s != "mark2")
+    return "unknown experiment variant \"" + s + "\" (known: \"none\", \"mark1\", \"mark2\")";
   return "";
 }
 

@@ -217,27 +217,31 @@ void validate_tam_experiment(const Experiment& e) {
     throw locate(e, sim::ConfigError(key, msg));
   };
   const std::string& variant = e.experiment_variant;
-  if (e.controller_type == "mark1" && variant != "mark1")
-    fail("controller.type",
-         "\"mark1\" needs experiment.variant = \"mark1\": the robots learn the sequence from the TAMs' feedback "
-         "(experiment.variant is \"" + variant + "\")");
-  if (variant != "mark1") return;
+  for (const char* v : {"mark1", "mark2"})
+    if (e.controller_type == v && variant != v)
+      fail("controller.type", std::string("\"") + v + "\" needs experiment.variant = \"" + v +
+                                  "\": the robots learn the sequence from the TAMs' feedback (experiment.variant is \"" +
+                                  variant + "\")");
+  if (variant != "mark1" && variant != "mark2") return;
   const int m = tam_count(e);
   const std::string got = std::to_string(m) + " TAM" + (m == 1 ? "" : "s") +
                           (e.world.arena.tams < 0 ? " (-1 = sides / 2)" : "");
+  if (variant == "mark2" && (m < 3 || m > 4))
+    fail("arena.tams", "experiment.variant = \"mark2\" sequences 3 or 4 tasks, one per TAM (the Mark II link "
+                       "message tells 4 branches apart); got " + got);
   if (m < kMinSequencingTasks || m > kMaxSequencingTasks)
-    fail("arena.tams", "experiment.variant = \"mark1\" sequences " + std::to_string(kMinSequencingTasks) + " to " +
+    fail("arena.tams", "experiment.variant = \"" + variant + "\" sequences " + std::to_string(kMinSequencingTasks) + " to " +
                            std::to_string(kMaxSequencingTasks) + " tasks, one per TAM; got " + got);
   if (m > experiment::kMaxTasks) {
     std::string names;
     for (const auto c : experiment::kTaskColours) names += (names.empty() ? "" : ", ") + std::string(hal::colour_name(c));
-    fail("arena.tams", "experiment.variant = \"mark1\" gives each TAM its own task colour and there are only " +
+    fail("arena.tams", "experiment.variant = \"" + variant + "\" gives each TAM its own task colour and there are only " +
                            std::to_string(experiment::kMaxTasks) + " (" + names + "): at most " +
                            std::to_string(experiment::kMaxTasks) + " TAMs for now; got " + got);
   }
   if (!e.world.tam_colours.empty())
     fail("tam_colours",
-         "must be left empty with experiment.variant = \"mark1\": the experiment draws the TAMs' colours from "
+         "must be left empty with experiment.variant = \"" + variant + "\": the experiment draws the TAMs' colours from "
          "the seed");
 }
 

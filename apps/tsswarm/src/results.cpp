@@ -29,10 +29,26 @@ nlohmann::json task_sequencing_json(const TaskSequencingReport& r) {
            {"two_tails_steps", r.invariants->two_tails_steps},
            {"two_guardians_steps", r.invariants->two_guardians_steps},
            {"contradicting_steps", r.invariants->contradicting_steps},
+           {"two_leaders_steps", r.invariants->two_leaders_steps},
+           {"duplicate_label_steps", r.invariants->duplicate_label_steps},
+           {"candidate_split_steps", r.invariants->candidate_split_steps},
+           {"slow_agreement_steps", r.invariants->slow_agreement_steps},
            {"ok", r.invariants->ok()},
            {"first_violation", r.invariants->first_violation.empty() ? json(nullptr)
                                                                      : json(r.invariants->first_violation)}};
-  return {{"variant", r.variant},
+  json mk2 = nullptr;
+  if (r.mark2)
+    mk2 = {{"loop_closed_s", opt(r.mark2->loop_closed_s)},
+           {"labelled_s", opt(r.mark2->labelled_s)},
+           {"solved_s", opt(r.mark2->solved_s)},
+           {"candidates_tested", r.mark2->candidates_tested},
+           {"final_upi", r.mark2->final_upi},
+           {"hidden_upi", r.mark2->hidden_upi},
+           {"branch_sizes", r.mark2->branch_sizes},
+           {"branch_contacts", r.mark2->branch_contacts},
+           {"agreement_bound_s", r.mark2->agreement_bound_s},
+           {"longest_disagreement_s", r.mark2->longest_disagreement_s}};
+  json out = {{"variant", r.variant},
           {"m", r.m},
           {"hidden_sequence", std::move(hidden)},
           {"sequences", r.sequences()},
@@ -50,6 +66,8 @@ nlohmann::json task_sequencing_json(const TaskSequencingReport& r) {
           {"chain_members", opt(r.chain_members)},
           {"failure_cause", opt(r.failure_cause)},
           {"invariants", std::move(inv)}};
+  if (r.mark2) out["mark2"] = std::move(mk2);
+  return out;
 }
 
 nlohmann::json results_json(const Experiment& e, const sim::World& w, double wall_s,

@@ -34,9 +34,10 @@ void make_parent(const std::filesystem::path& file) {
 // world owns and keeps for the whole run.
 std::vector<const controller::Mark1Controller*> attach_controllers(sim::World& w, const Experiment& e) {
   std::vector<const controller::Mark1Controller*> mark1;
-  if (e.controller_type == "mark1") {
+  if (e.controller_type == "mark1" || e.controller_type == "mark2") {
     controller::Mark1Params params = e.mark1;
     params.tasks = tam_count(e);
+    params.variant = e.controller_type == "mark2" ? controller::Variant::mark2 : controller::Variant::mark1;
     mark1.resize(static_cast<std::size_t>(w.robot_count()), nullptr);
     w.attach_controllers([&params, &mark1](const hal::RobotDevices& dev, int i) {
       auto c = std::make_unique<controller::Mark1Controller>(dev, params);

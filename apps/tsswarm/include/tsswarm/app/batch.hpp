@@ -44,6 +44,14 @@ struct RunRecord {
   std::string state_hash;           // the world's final state hash
   std::optional<std::string> point;  // grid point name (tsswarm grid)
   std::optional<int> setting;        // grid point setting index (tsswarm grid)
+  // Mark II runs (the results' task_sequencing.mark2 block; JSON lines only,
+  // not in CSV): labels done, candidates tested, links per branch when the
+  // loop closed, tails that touched another branch. chain_complete_s is the
+  // time the loop closed.
+  std::optional<double> labelled_s;
+  std::optional<int> candidates_tested;
+  std::optional<std::vector<int>> branch_sizes;
+  std::optional<int> branch_contacts;
 
   // Time to `n` sequences for n = 1, 5, 10.
   const std::optional<double>& time_to(int n) const;

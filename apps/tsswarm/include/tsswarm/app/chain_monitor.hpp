@@ -7,6 +7,11 @@
 //   - one guardian per task,
 //   - a guardian with CONF = 1 never contradicts the hidden sequence (its CND
 //     is its task's position in the sequence).
+// Mark II runs (thesis §4.1) add, at every step: at most one leader; labels
+// unique; guardians of the search never more than one switch apart, and all
+// on the same candidate again within kAgreementBoundS of a switch. It also
+// records when the loop closed, when the labels were done, when the search
+// ended, the candidates tested and the branch sizes (Fig 4.9, 4.10).
 #include <span>
 #include <string>
 #include <vector>
@@ -29,8 +34,17 @@ class ChainMonitor final : public RunMonitor {
   int guardians() const { return guardians_; }
   int branches_established() const { return max_branches_; }
   std::optional<double> chain_complete_s() const { return chain_complete_s_; }
+  const Mark2Report& mark2() const { return mk2_; }
+
+  // A switch travels round the loop one member per step, in a few seconds
+  // even with 20 % loss; a minute is far beyond that.
+  static constexpr double kAgreementBoundS = 60.0;
 
  private:
+  bool after_step_mark2(double t, std::string& what);
+  std::vector<int> branch_sizes() const;
+  int hidden_upi() const;
+
   int m_;
   std::vector<const controller::Mark1Controller*> robots_;
   std::vector<hal::Colour> hidden_;
@@ -38,6 +52,9 @@ class ChainMonitor final : public RunMonitor {
   int guardians_ = 0;
   int max_branches_ = 0;
   std::optional<double> chain_complete_s_;
+  bool is_mark2_ = false;
+  Mark2Report mk2_;
+  std::optional<double> disagree_since_;
 };
 
 }  // namespace tsswarm::app

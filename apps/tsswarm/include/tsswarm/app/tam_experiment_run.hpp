@@ -7,7 +7,7 @@
 #include "tsswarm/app/experiment.hpp"
 #include "tsswarm/app/sim_tam_binding.hpp"
 #include "tsswarm/app/task_sequencing_report.hpp"
-#include "tsswarm/experiment/mark1_experiment.hpp"
+#include "tsswarm/experiment/sequencing_experiment.hpp"
 #include "tsswarm/sim/world.hpp"
 
 namespace tsswarm::app {
@@ -20,8 +20,8 @@ class TamExperimentRun {
 
   // After each World::step().
   void step() { binding_.step(); }
-  bool finished() const { return mark1_->finished(); }
-  const experiment::SequencingRecord& record() const { return mark1_->record(); }
+  bool finished() const { return exp_->finished(); }
+  const experiment::SequencingRecord& record() const { return exp_->record(); }
   // The outcome so far (chain fields left empty).
   TaskSequencingReport report() const;
 
@@ -30,7 +30,7 @@ class TamExperimentRun {
 
   SimTamBinding binding_;
   std::string variant_;
-  std::unique_ptr<experiment::Mark1Experiment> mark1_;
+  std::unique_ptr<experiment::SequencingExperiment> exp_;  // Mark1Experiment or Mark2Experiment
 };
 
 }  // namespace tsswarm::app
