@@ -25,6 +25,7 @@ target_link_libraries(tsswarm_coordinator
   PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(tsswarm_coordinator PRIVATE TSSWARM_VERSION="${PROJECT_VERSION}")
 tsswarm_warnings(tsswarm_coordinator)
+tsswarm_pch(tsswarm_coordinator JSON)  # nlohmann/json is in its public headers
 
 add_executable(tsswarm-coordinator src/main.cpp)
 target_link_libraries(tsswarm-coordinator PRIVATE tsswarm_coordinator CLI11::CLI11)

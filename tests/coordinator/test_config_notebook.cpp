@@ -69,7 +69,7 @@ TEST(CoordConfig, ErrorsNameTheFileTheLineAndTheKey) {
   EXPECT_EQ(error_of(with("seed = 12", "seed = \"12\"")), "lab.toml:7: experiment.seed: must be an integer");
   EXPECT_EQ(error_of(with("m = 3", "m = 4")), "lab.toml:9: experiment.m: is 4 but experiment.tams lists 3 TAMs");
   EXPECT_EQ(error_of(with("type = \"mark1\"", "type = \"mark3\"")),
-            "lab.toml:6: experiment.type: unknown experiment \"mark3\" (known: mark1)");
+            "lab.toml:6: experiment.type: unknown experiment \"mark3\" (known: mark1, mark2)");
   EXPECT_EQ(error_of(with("\"TAM3\"]", "\"TAM1\"]")), "lab.toml:8: experiment.tams: \"TAM1\" is listed twice");
   EXPECT_EQ(error_of(with("\"TAM3\"]", "\"COORD\"]")),
             "lab.toml:8: experiment.tams: \"COORD\" is the coordinator's own node identifier");

@@ -20,6 +20,29 @@ std::set<std::string> keys(const nlohmann::json& j) {
   return out;
 }
 
+// experiment.type = "mark2": the same coordinator runs the Mark II
+// experiment: DONE after each of the first m - 1 tasks of an attempt, the
+// verdict only after the m-th (the robot's count byte tells the booth).
+TEST(CoordResultsFormat, Mark2ExperimentGivesTheVerdictAfterAWholeSequence) {
+  Config cfg = test_config(test_dir());
+  cfg.type = "mark2";
+  Rig rig(cfg);
+  rig.open();
+  ASSERT_TRUE(rig.run_until([&] { return rig.started(); }, 5));
+  const auto hidden = rig.c->experiment().record().hidden_tams;
+  ASSERT_EQ(hidden.size(), 3u);
+  // A wrong order first: the verdict comes only with the third task.
+  EXPECT_EQ(rig.do_task(hidden[1], 5, 0), TAM_ROBOT_DONE);
+  EXPECT_EQ(rig.do_task(hidden[0], 5, 1), TAM_ROBOT_DONE);
+  EXPECT_EQ(rig.do_task(hidden[2], 5, 2), TAM_ROBOT_WRONG);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(rig.do_task(hidden[static_cast<std::size_t>(i)], 5, i), i < 2 ? TAM_ROBOT_DONE : TAM_ROBOT_RIGHT);
+  const auto ts = rig.c->results()["task_sequencing"];
+  EXPECT_EQ(ts["variant"], "mark2");
+  EXPECT_EQ(ts["sequences"], 1);
+  EXPECT_EQ(ts["tasks_wrong"], 1);
+}
+
 TEST(CoordResultsFormat, TheTaskSequencingBlockHasTheKeysOfSimulatedRuns) {
   Rig rig(test_config(test_dir()));
   rig.open();

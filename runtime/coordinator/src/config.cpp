@@ -115,7 +115,8 @@ Config parse_config(const std::string& text, const std::string& source) {
   c.baud = static_cast<unsigned>(baud);
 
   r.str("experiment.type", c.type);
-  if (c.type != "mark1") r.fail("experiment.type", "unknown experiment \"" + c.type + "\" (known: mark1)");
+  if (c.type != "mark1" && c.type != "mark2")
+    r.fail("experiment.type", "unknown experiment \"" + c.type + "\" (known: mark1, mark2)");
   long long seed = static_cast<long long>(c.seed);
   r.integer("experiment.seed", seed);
   if (seed < 0) r.fail("experiment.seed", "must be >= 0");

@@ -67,7 +67,12 @@ Coordinator::Coordinator(const Config& c, ByteStream& link, Notebook& notebook, 
   experiment::SequencingParams params;
   params.task_duration_s = c.task_duration_s;
   params.target_sequences = c.target_sequences;
-  exp_ = std::make_unique<experiment::Mark1Experiment>(*port_, params);
+  // Mark I: feedback after every task; Mark II: only after a whole sequence
+  // (the booths wait for the robot's count byte, docs/protocols/tam-robot.md).
+  if (c.type == "mark2")
+    exp_ = std::make_unique<experiment::Mark2Experiment>(*port_, params);
+  else
+    exp_ = std::make_unique<experiment::Mark1Experiment>(*port_, params);
   steps_per_alive_ = std::max(1LL, std::llround(1.0 / c.step_period_s));
   booth_completed_.assign(static_cast<std::size_t>(c.m), 0);
   client_.on_node = [this](const xbee::NodeInfo& n) { on_node(n); };
@@ -538,7 +543,7 @@ nlohmann::json Coordinator::results() const {
           {"wall_time_s", phase_ == Phase::waiting_for_tams ? 0.0 : wall_ - started_wall_s_},
           {"notebook", nb_.path().string()},
           {"tams", std::move(tams)},
-          {"task_sequencing", task_sequencing_json(*exp_)},
+          {"task_sequencing", task_sequencing_json(*exp_, cfg_.type)},
           {"counters",
            {{"reports", counters_.reports},
             {"corrupt_messages", counters_.corrupt_messages},

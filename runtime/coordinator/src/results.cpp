@@ -12,7 +12,7 @@
 
 namespace tsswarm::coordinator {
 
-nlohmann::json task_sequencing_json(const experiment::Mark1Experiment& e) {
+nlohmann::json task_sequencing_json(const experiment::SequencingExperiment& e, const std::string& variant) {
   using nlohmann::json;
   const auto& r = e.record();
   const auto time_to = [&](int n) {
@@ -20,7 +20,7 @@ nlohmann::json task_sequencing_json(const experiment::Mark1Experiment& e) {
   };
   json hidden = json::array();
   for (const auto c : r.hidden_colours) hidden.push_back(std::string(hal::colour_name(c)));
-  return {{"variant", "mark1"},
+  return {{"variant", variant},
           {"m", e.tasks()},
           {"hidden_sequence", std::move(hidden)},
           {"sequences", r.sequences()},

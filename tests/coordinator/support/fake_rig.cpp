@@ -103,7 +103,7 @@ void Rig::run(double seconds, double dt) {
   while (t < end) step(dt);
 }
 
-std::uint8_t Rig::do_task(int k, std::uint8_t id) {
+std::uint8_t Rig::do_task(int k, std::uint8_t id, int count) {
   enter(k);
   if (!run_until([&] { return tam(k).ir_byte == TAM_ROBOT_HELLO; }, 30)) return 0;
   std::uint8_t verdict = 0;
@@ -115,7 +115,8 @@ std::uint8_t Rig::do_task(int k, std::uint8_t id) {
           return true;
         }
         if (t >= next_send) {
-          robot_sends(k, id);
+          const bool working = tam(k).ir_byte == TAM_ROBOT_WORKING;
+          robot_sends(k, count >= 0 && working ? tam_robot_count_byte(id, static_cast<std::uint8_t>(count)) : id);
           next_send = t + 0.1;
         }
         return false;

@@ -59,7 +59,9 @@ struct Rig {
   // A robot with `id` does the task at TAM k: enters, waits for HELLO, sends
   // its ID (every 100 ms, as a robot does), waits for the verdict, leaves.
   // Returns the verdict byte (0 if none came within 30 s).
-  std::uint8_t do_task(int k, std::uint8_t id);
+  // `count` >= 0: a Mark II robot, which sends its count byte
+  // (tam_robot_count_byte) once the booth says WORKING.
+  std::uint8_t do_task(int k, std::uint8_t id, int count = -1);
   bool started() const { return c && c->phase() != Phase::waiting_for_tams; }
   std::vector<nlohmann::json> notebook_lines() const;
   std::vector<nlohmann::json> events(const std::string& name) const;

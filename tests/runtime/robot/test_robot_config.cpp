@@ -94,10 +94,24 @@ device = "/tmp/frames"
   EXPECT_EQ(c.camera.source, "files");
 }
 
+TEST(RobotConfig, Mark2IsTheSameControllerWithItsVariant) {
+  const auto c = rr::parse_config(R"([controller]
+type = "mark2"
+tasks = 4
+[mark2]
+branch_contact_cm = 18.0
+)",
+                                  "m2.toml");
+  EXPECT_EQ(c.controller_type, "mark2");
+  EXPECT_EQ(c.mark1.variant, tsswarm::controller::Variant::mark2);
+  EXPECT_EQ(c.mark1.tasks, 4);
+  EXPECT_DOUBLE_EQ(c.mark1.branch_contact_cm, 18.0);
+}
+
 TEST(RobotConfig, ErrorsNameTheFileAndTheKey) {
   expect_error("[robot]\nspeed = 3\n", "robot.speed", "unknown key");
   expect_error("[wheels]\nx = 1\n", "wheels", "unknown table");
-  expect_error("[controller]\ntype = \"mark2\"\n", "controller.type", "\"mark1\" or \"random_walk\"");
+  expect_error("[controller]\ntype = \"mark3\"\n", "controller.type", "\"mark1\", \"mark2\" or \"random_walk\"");
   expect_error("[controller]\ntasks = 9\n", "controller.tasks", "3..7");
   expect_error("[mark1]\nspeed_cm_s = 20.0\n", "mark1.speed_cm_s", "cm/s");
   expect_error("[mark1]\ninhibition_leave_probability = 1.5\n", "mark1.inhibition_leave_probability",

@@ -1,6 +1,6 @@
-// The robot configuration file. toml++ is used header-only (this is its one
-// translation unit in the runtime), so the static armhf robot binary needs no
-// toml++ library for the target.
+// The robot configuration file. toml++'s implementation is compiled once for
+// the runtime (tsswarm_lb_toml, runtime/linux-board/CMakeLists.txt), so the
+// static armhf robot binary needs no toml++ library for the target.
 #include "tsswarm/runtime/robot/config.hpp"
 
 #include <array>
@@ -103,6 +103,8 @@ const std::array kKeys = {
     TSSWARM_MARK1(inhibition_leave_probability, probability),
     TSSWARM_MARK1(inhibition_timeout_s, non_negative),
     TSSWARM_MARK1(inhibition_range_cm, non_negative),
+    // Mark II shares the [mark1] keys and adds [mark2] (docs/controller-mark2.md).
+    Key{"mark2.branch_contact_cm", Kind::real, Check::non_negative, TSSWARM_F(double, mark1.branch_contact_cm)},
 
     Key{"i2c.bus", Kind::bus, Check::bus, TSSWARM_F(std::string, i2c_bus)},
 
@@ -205,7 +207,7 @@ std::string check_number(Check c, double v) {
 std::string check_text(Check c, const std::string& v) {
   switch (c) {
     case Check::controller_type:
-      if (v != "mark1" && v != "random_walk") return "must be \"mark1\" or \"random_walk\"";
+      if (v != "mark1" && v != "mark2" && v != "random_walk") return "must be \"mark1\", \"mark2\" or \"random_walk\"";
       break;
     case Check::transport:
       if (v != "serial" && v != "can") return "must be \"serial\" or \"can\"";
@@ -337,7 +339,7 @@ RobotConfig parse_config(const std::string& text, const std::string& name) {
     const std::string torigin = origin_of(name, tnode.source());
     if (!known_table(table))
       throw ConfigError(torigin, table,
-                        "unknown table (expected robot, controller, mark1, i2c, rab, ground, rgb_leds, link, camera)");
+                        "unknown table (expected robot, controller, mark1, mark2, i2c, rab, ground, rgb_leds, link, camera)");
     const auto* t = tnode.as_table();
     if (!t) throw ConfigError(torigin, table, "must be a table ([" + table + "]), not " + describe(tnode));
     for (const auto& [key, node] : *t) {
@@ -347,7 +349,10 @@ RobotConfig parse_config(const std::string& text, const std::string& name) {
       apply(cfg, *k, node, origin_of(name, node.source()));
     }
   }
-  if (cfg.controller_type == "mark1") cfg.mark1.tasks = cfg.tasks;
+  if (cfg.controller_type == "mark1" || cfg.controller_type == "mark2") {
+    cfg.mark1.tasks = cfg.tasks;
+    cfg.mark1.variant = cfg.controller_type == "mark2" ? controller::Variant::mark2 : controller::Variant::mark1;
+  }
   return cfg;
 }
 

@@ -9,13 +9,15 @@ namespace tsswarm::runtime::robot {
 
 std::unique_ptr<hal::Controller> make_controller(const RobotConfig& cfg, const hal::RobotDevices& dev) {
   if (cfg.controller_type == "random_walk") return std::make_unique<controller::RandomWalk>(dev, cfg.walk);
-  if (cfg.controller_type == "mark1") {
+  if (cfg.controller_type == "mark1" || cfg.controller_type == "mark2") {
+    // Mark II is the same controller, variant mark2 (docs/controller-mark2.md).
     controller::Mark1Params p = cfg.mark1;
     p.tasks = cfg.tasks;
+    p.variant = cfg.controller_type == "mark2" ? controller::Variant::mark2 : controller::Variant::mark1;
     try {
       return std::make_unique<controller::Mark1Controller>(dev, p);
     } catch (const std::invalid_argument& e) {
-      throw ConfigError(cfg.file.empty() ? "(defaults)" : cfg.file, "mark1", e.what());
+      throw ConfigError(cfg.file.empty() ? "(defaults)" : cfg.file, cfg.controller_type, e.what());
     }
   }
   throw ConfigError(cfg.file.empty() ? "(defaults)" : cfg.file, "controller.type",

@@ -31,6 +31,7 @@
 #include "tsswarm/coordinator/tam_registry.hpp"
 #include "tsswarm/coordinator/xbee_client.hpp"
 #include "tsswarm/experiment/mark1_experiment.hpp"
+#include "tsswarm/experiment/mark2_experiment.hpp"
 
 namespace tsswarm::coordinator {
 
@@ -79,7 +80,7 @@ class Coordinator {
   long long step() const { return step_; }
   double experiment_time_s() const;
   const TamRegistry& tams() const { return registry_; }
-  const experiment::Mark1Experiment& experiment() const { return *exp_; }
+  const experiment::SequencingExperiment& experiment() const { return *exp_; }
   const CoordinatorCounters& counters() const { return counters_; }
   const XbeeCounters& link_counters() const { return client_.counters(); }
   // A fatal problem with the XBee itself ("" if none): main exits with it.
@@ -122,7 +123,7 @@ class Coordinator {
   XbeeClient client_;
   TamRegistry registry_;
   std::unique_ptr<Port> port_;
-  std::unique_ptr<experiment::Mark1Experiment> exp_;
+  std::unique_ptr<experiment::SequencingExperiment> exp_;  // Mark1Experiment or Mark2Experiment
 
   Phase phase_ = Phase::waiting_for_tams;
   std::string status_ = "waiting for TAMs";

@@ -13,14 +13,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tsswarm/experiment/mark1_experiment.hpp"
+#include "tsswarm/experiment/sequencing_experiment.hpp"
 
 namespace tsswarm::coordinator {
 
 struct Config;
 
 // The "task_sequencing" block of a Mark I run. `success` = target reached.
-nlohmann::json task_sequencing_json(const experiment::Mark1Experiment& e);
+// `variant`: "mark1" or "mark2" (the configuration's experiment.type).
+nlohmann::json task_sequencing_json(const experiment::SequencingExperiment& e, const std::string& variant);
 
 // Appends `run` (a results document's summary) to the batch-format file
 // `path`, writing the header first if the file is new. The run index is the
