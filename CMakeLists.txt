@@ -40,6 +40,7 @@ option(TSSWARM_BUILD_TESTS "Build the GoogleTest suites" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TsswarmWarnings)
+include(TsswarmPrecompiledHeaders)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,4 +1,5 @@
-# tsswarm_add_test(NAME name LABEL unit|component|scenario SOURCES ... LIBS ...)
+# tsswarm_add_test(NAME name LABEL unit|component|scenario SOURCES ... LIBS ...
+#                  [PCH_JSON])
 # One GoogleTest executable per call; every test case it holds is registered
 # with ctest (gtest_discover_tests) and carries the tier label, so
 # `ctest -L unit` runs the fast tier only. Under a cross build the tests run
@@ -9,6 +10,12 @@
 # In a cross build the list is read when ctest starts (PRE_TEST): building then
 # never runs target code, so the overo tree builds without qemu (e.g. only to
 # copy binaries to the robot), and qemu runs only under ctest.
+#
+# Build time: every executable reuses the tree's one precompiled header of
+# GoogleTest and the common standard headers (PCH_JSON: the one that adds
+# nlohmann/json, for tests whose libraries' headers include it), see
+# TsswarmPrecompiledHeaders.cmake.
+include(TsswarmPrecompiledHeaders)  # (the top level includes it too)
 if(CMAKE_CROSSCOMPILING)
   set(_tsswarm_discovery_default PRE_TEST)
 else()
@@ -19,7 +26,7 @@ set(TSSWARM_GTEST_DISCOVERY_MODE ${_tsswarm_discovery_default} CACHE STRING
 set_property(CACHE TSSWARM_GTEST_DISCOVERY_MODE PROPERTY STRINGS POST_BUILD PRE_TEST)
 
 function(tsswarm_add_test)
-  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "PCH_JSON" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT T_LABEL MATCHES "^(unit|component|scenario)$")
     message(FATAL_ERROR "tsswarm_add_test(${T_NAME}): LABEL must be unit, component or scenario")
   endif()
@@ -29,6 +36,11 @@ function(tsswarm_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   tsswarm_warnings(${T_NAME})
+  if(T_PCH_JSON)
+    tsswarm_pch_reuse(${T_NAME} JSON)
+  else()
+    tsswarm_pch_reuse(${T_NAME})
+  endif()
   gtest_discover_tests(${T_NAME}
     PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 120

@@ -12,6 +12,13 @@
 # Every stage runs even if an earlier one failed; the exit code is non-zero if
 # any stage (or the dependency install) failed. Logs: build/logs/<stage>.log.
 #
+# Each stage runs its workflow's steps (configure, build, test), and the stages
+# overlap where the machine would otherwise idle: the small mcu-avr and tam
+# stages run in the background from the start, the big builds (overo, asan,
+# host: each uses every core) run one after the other, and a stage's tests run
+# while the next stage builds (they mostly wait on ptys, subprocesses and
+# simulated peers). The output of a background step is shown when it ends.
+#
 #   scripts/test-all.sh                    # every stage (what CI runs)
 #   scripts/test-all.sh --only host        # one stage; repeat or use a comma
 #   scripts/test-all.sh --only host,asan   #   list for several
@@ -27,7 +34,7 @@ default_stages=(host asan overo mcu-avr tam)
 stages=()
 deps=1
 fresh=()
-usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --only)
@@ -71,13 +78,80 @@ mkdir -p build/logs
 declare -A result seconds detail
 tests_passed=0
 tests_failed=0
-for s in "${stages[@]}"; do
-  banner "stage $s: cmake --workflow --preset $s ${fresh[*]}"
-  log="build/logs/$s.log"
+rcdir=$(mktemp -d)
+trap 'rm -rf "$rcdir"' EXIT
+# Interrupted: stop the background steps too (they ignore SIGINT).
+kill_tree() { local c; for c in $(ps -o pid= --ppid "$1" 2>/dev/null); do kill_tree "$c"; done; kill "$1" 2>/dev/null; }
+trap 'trap - INT TERM; for c in $(ps -o pid= --ppid $$); do kill_tree "$c"; done; exit 130' INT TERM
+
+# One step of stage $1 (configure+build or test) into its log; its exit code
+# lands in $rcdir/$1.<step>.
+run_build() {
+  local s=$1 log="build/logs/$1.log" rc=0
+  {
+    echo "test-all: stage $s: cmake --preset $s ${fresh[*]} && cmake --build --preset $s"
+    cmake --preset "$s" "${fresh[@]}" && cmake --build --preset "$s"
+  } >>"$log" 2>&1 || rc=$?
+  echo "$rc" >"$rcdir/$s.build"
+}
+run_test() {
+  local s=$1 log="build/logs/$1.log" rc=0
+  echo "test-all: stage $s: ctest --preset $s" >>"$log"
+  ctest --preset "$s" >>"$log" 2>&1 || rc=$?
+  echo "$rc" >"$rcdir/$s.test"
+}
+# The whole stage: its build, then (except tam, which has no tests) its tests.
+run_stage() {
+  local s=$1
+  SECONDS=0
+  run_build "$s"
+  [ "$s" = tam ] || [ "$(cat "$rcdir/$s.build")" -ne 0 ] || run_test "$s"
+  echo "$SECONDS" >"$rcdir/$s.seconds"
+}
+has_stage() { case " ${stages[*]} " in *" $1 "*) return 0 ;; esac; return 1; }
+
+for s in "${stages[@]}"; do : >"build/logs/$s.log"; done
+pids=()
+# The small stages, in the background.
+for s in mcu-avr tam; do
+  if has_stage "$s"; then
+    run_stage "$s" &
+    pids+=("$s:$!")
+  fi
+done
+# The big ones: builds in turn (shown live), each stage's tests in the background.
+for s in overo asan host; do
+  has_stage "$s" || continue
+  banner "stage $s: build (cmake --preset $s ${fresh[*]} && cmake --build --preset $s)"
   t0=$SECONDS
-  cmake --workflow --preset "$s" "${fresh[@]}" 2>&1 | tee "$log"
-  rc=${PIPESTATUS[0]}
-  seconds[$s]=$((SECONDS - t0))
+  run_build "$s" &
+  bpid=$!
+  tail -n +1 -f --pid="$bpid" "build/logs/$s.log" 2>/dev/null
+  wait "$bpid"
+  echo "$((SECONDS - t0))" >"$rcdir/$s.build_seconds"
+  if [ "$(cat "$rcdir/$s.build")" -eq 0 ]; then
+    echo "test-all: stage $s built in $(fmt_time $((SECONDS - t0))); its tests run in the background (ctest --preset $s)"
+    ( t1=$SECONDS; run_test "$s"; echo "$((SECONDS - t1))" >"$rcdir/$s.seconds" ) &
+    pids+=("$s:$!")
+  else
+    echo "$((SECONDS - t0))" >"$rcdir/$s.seconds"
+  fi
+done
+# Wait for the background steps, showing each one's output as it ends.
+for entry in "${pids[@]}"; do
+  s=${entry%%:*}
+  wait "${entry#*:}"
+  case "$s" in
+    mcu-avr|tam) banner "stage $s (ran in the background)"; cat "build/logs/$s.log" ;;
+    *) banner "stage $s: tests (ran in the background)"; sed -n '/^test-all: stage [a-z-]*: ctest/,$p' "build/logs/$s.log" ;;
+  esac
+done
+
+for s in "${stages[@]}"; do
+  log="build/logs/$s.log"
+  rc=$(cat "$rcdir/$s.build" 2>/dev/null || echo 1)
+  if [ "$rc" -eq 0 ] && [ "$s" != tam ]; then rc=$(cat "$rcdir/$s.test" 2>/dev/null || echo 1); fi
+  seconds[$s]=$(cat "$rcdir/$s.seconds" 2>/dev/null || echo 0)
   # ctest's closing line: "100% tests passed, 0 tests failed out of 123"
   line=$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -n 1)
   if [ -n "$line" ]; then
@@ -94,15 +168,21 @@ for s in "${stages[@]}"; do
   else
     detail[$s]="did not reach ctest (configure or build failed, see $log)"
   fi
+  if [ -f "$rcdir/$s.build_seconds" ]; then
+    detail[$s]="${detail[$s]}; build $(fmt_time "$(cat "$rcdir/$s.build_seconds")")"
+    [ ! -f "$rcdir/$s.test" ] || detail[$s]="${detail[$s]}, tests $(fmt_time "${seconds[$s]}")"
+  else
+    detail[$s]="${detail[$s]}; $(fmt_time "${seconds[$s]}") in the background"
+  fi
   if [ "$rc" -eq 0 ]; then result[$s]=PASS; else result[$s]=FAIL; fi
-  echo "test-all: stage $s ${result[$s]} in $(fmt_time "${seconds[$s]}") (${detail[$s]})"
+  echo "test-all: stage $s ${result[$s]} (${detail[$s]})"
 done
 
 banner "summary ($(fmt_time $((SECONDS - start_all))) in all)"
 n_ok=0
 n_bad=0
 for s in "${stages[@]}"; do
-  printf '  %-7s %-4s %8s  %s\n' "$s" "${result[$s]}" "$(fmt_time "${seconds[$s]}")" "${detail[$s]}"
+  printf '  %-7s %-4s  %s\n' "$s" "${result[$s]}" "${detail[$s]}"
   if [ "${result[$s]}" = PASS ]; then n_ok=$((n_ok + 1)); else n_bad=$((n_bad + 1)); fi
 done
 echo "stages: $n_ok passed, $n_bad failed"

@@ -11,12 +11,12 @@ target_include_directories(tsswarm_coordinator_test_support PUBLIC ${CMAKE_CURRE
 target_link_libraries(tsswarm_coordinator_test_support PUBLIC tsswarm::coordinator GTest::gtest)
 tsswarm_warnings(tsswarm_coordinator_test_support)
 
-tsswarm_add_test(NAME coordinator_unit_tests LABEL unit TIMEOUT 60
+tsswarm_add_test(NAME coordinator_unit_tests LABEL unit PCH_JSON TIMEOUT 60
   SOURCES test_xbee_client.cpp test_config_notebook.cpp test_pty.cpp
   LIBS tsswarm_coordinator_test_support)
 target_compile_definitions(coordinator_unit_tests PRIVATE TSSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-tsswarm_add_test(NAME coordinator_component_tests LABEL component TIMEOUT 120
+tsswarm_add_test(NAME coordinator_component_tests LABEL component PCH_JSON TIMEOUT 120
   SOURCES test_coordinator.cpp test_recovery.cpp
   LIBS tsswarm_coordinator_test_support)
 
@@ -35,7 +35,7 @@ foreach(_candidate ${Python3_EXECUTABLE} /usr/bin/python3)
     endif()
   endif()
 endforeach()
-tsswarm_add_test(NAME coordinator_executable_tests LABEL component TIMEOUT 120
+tsswarm_add_test(NAME coordinator_executable_tests LABEL component PCH_JSON TIMEOUT 120
   SOURCES test_executable.cpp
   LIBS tsswarm_coordinator_test_support)
 target_compile_definitions(coordinator_executable_tests PRIVATE
@@ -46,7 +46,7 @@ add_dependencies(coordinator_executable_tests tsswarm-coordinator)
 
 # Format compatibility with the simulator's results (needs the tsswarm tool's library).
 if(TARGET tsswarm_app)
-  tsswarm_add_test(NAME coordinator_results_format_tests LABEL unit TIMEOUT 60
+  tsswarm_add_test(NAME coordinator_results_format_tests LABEL unit PCH_JSON TIMEOUT 60
     SOURCES test_results_format.cpp
     LIBS tsswarm_coordinator_test_support tsswarm_app)
 endif()
@@ -60,6 +60,7 @@ if(TARGET tsswarm::tam_simavr)
   target_link_libraries(coordinator_simavr_tests PRIVATE tsswarm_coordinator_test_support tsswarm::tam_simavr
                                                          GTest::gtest GTest::gtest_main)
   tsswarm_warnings(coordinator_simavr_tests)
+  tsswarm_pch_reuse(coordinator_simavr_tests JSON)
   gtest_discover_tests(coordinator_simavr_tests
     PROPERTIES LABELS scenario TIMEOUT 180 ENVIRONMENT "${TSSWARM_TAM_SIMAVR_TEST_ENV}"
     DISCOVERY_TIMEOUT 120

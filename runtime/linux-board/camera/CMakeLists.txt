@@ -3,10 +3,9 @@
 # Built on the host and by the overo preset; tsswarm_lb_camera needs no OpenCV
 # (see the doc). The OpenCV videoio source is a separate library, host only.
 
-# toml++ is used header-only (TOML_HEADER_ONLY in calibration.cpp): the armhf
-# tree has its headers (architecture-independent, /usr/include) but no armhf
-# build of its library or CMake package.
-find_path(TSSWARM_TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
+# toml++ (calibration.cpp) through tsswarm_lb_toml (../CMakeLists.txt): the
+# armhf tree has its headers (architecture-independent, /usr/include) but no
+# armhf build of its library or CMake package.
 
 add_library(tsswarm_lb_camera STATIC
   src/yuyv.cpp
@@ -18,8 +17,7 @@ add_library(tsswarm_lb_camera STATIC
   src/calibrate.cpp)
 add_library(tsswarm::lb_camera ALIAS tsswarm_lb_camera)
 target_include_directories(tsswarm_lb_camera PUBLIC include)
-target_include_directories(tsswarm_lb_camera SYSTEM PRIVATE ${TSSWARM_TOMLPP_INCLUDE_DIR})
-target_link_libraries(tsswarm_lb_camera PUBLIC tsswarm::hal)
+target_link_libraries(tsswarm_lb_camera PUBLIC tsswarm::hal PRIVATE tsswarm_lb_toml)
 tsswarm_warnings(tsswarm_lb_camera)
 
 # The lab tool: colour thresholds from captured frames (runs on the robot too).

@@ -2,16 +2,8 @@
 # health, the composition root tsswarm-robot and its tools
 # (docs/runtime/robot.md). Built on the host and by the overo preset.
 
-# toml++ header-only: Debian's package is a shared library for the host only
-# (no armhf build), so the runtime compiles the parser into its one config
-# translation unit. The headers are reached through a link in the build tree
-# (never -isystem /usr/include, which would shadow the cross compiler's libc).
-find_path(TSSWARM_TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
-set(_tsswarm_tomlpp_dir ${CMAKE_CURRENT_BINARY_DIR}/tomlpp-include)
-if(NOT EXISTS ${_tsswarm_tomlpp_dir}/toml++)
-  file(MAKE_DIRECTORY ${_tsswarm_tomlpp_dir})
-  file(CREATE_LINK ${TSSWARM_TOMLPP_INCLUDE_DIR}/toml++ ${_tsswarm_tomlpp_dir}/toml++ SYMBOLIC)
-endif()
+# toml++ (src/config.cpp) through tsswarm_lb_toml (../CMakeLists.txt): Debian's
+# package is a shared library for the host only (no armhf build).
 
 add_library(tsswarm_robot_core
   src/config.cpp
@@ -23,9 +15,8 @@ add_library(tsswarm_robot_core
 )
 add_library(tsswarm::robot_core ALIAS tsswarm_robot_core)
 target_include_directories(tsswarm_robot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(tsswarm_robot_core SYSTEM PRIVATE ${_tsswarm_tomlpp_dir})
-set_source_files_properties(src/config.cpp PROPERTIES COMPILE_DEFINITIONS "TOML_HEADER_ONLY=1;TOML_EXCEPTIONS=1")
-target_link_libraries(tsswarm_robot_core PUBLIC tsswarm::hal tsswarm::controller Threads::Threads)
+target_link_libraries(tsswarm_robot_core PUBLIC tsswarm::hal tsswarm::controller Threads::Threads
+                                         PRIVATE tsswarm_lb_toml)
 tsswarm_warnings(tsswarm_robot_core)
 # camera.source = "opencv" is accepted only when the camera's OpenCV videoio
 # source is built (host builds with OpenCV; never the overo build).

@@ -48,8 +48,9 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 
 # The control step's instruction count (docs/performance.md): host only, it
-# records its inputs from a simulated Mark I run.
-if(TARGET tsswarm_app)
+# records its inputs from a simulated Mark I run. A benchmark (no test runs
+# it): built with the others (TSSWARM_BUILD_BENCHMARKS, off in the asan preset).
+if(TARGET tsswarm_app AND TSSWARM_BUILD_BENCHMARKS)
   add_executable(tsswarm-robot-step-bench step_bench.cpp)
   target_link_libraries(tsswarm-robot-step-bench PRIVATE tsswarm_app tsswarm_robot_core)
   target_include_directories(tsswarm-robot-step-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../support)

@@ -53,6 +53,7 @@ add_executable(test_tam_component test_tam_component.cpp)
 target_link_libraries(test_tam_component PRIVATE tsswarm::tam_simavr tsswarm::protocol GTest::gtest
                                                  GTest::gtest_main)
 tsswarm_warnings(test_tam_component)
+tsswarm_pch_reuse(test_tam_component)
 gtest_discover_tests(test_tam_component
   PROPERTIES LABELS component TIMEOUT 60 ENVIRONMENT "${TSSWARM_TAM_SIMAVR_TEST_ENV}"
   DISCOVERY_TIMEOUT 120

@@ -1,7 +1,6 @@
-// Camera calibration file: TOML through toml++ (header-only here, so that the
-// armhf build needs no compiled toml++ library).
-#define TOML_HEADER_ONLY 1
-#define TOML_ENABLE_FORMATTERS 0
+// Camera calibration file: TOML through toml++ (its implementation is compiled
+// once for the runtime, in tsswarm_lb_toml, so that the armhf build needs no
+// toml++ library; runtime/linux-board/CMakeLists.txt).
 #include <toml++/toml.h>
 
 #include <cmath>
