@@ -2,8 +2,8 @@
 /* The RAB receivers' decoder on a 16-bit int target: frames built by the
  * reference encoder rab_air_chip() are fed as ADC samples; 32-bit data must
  * come back intact (bytes assembled with 32-bit shifts), the check nibble must
- * reject corrupted frames, and the ambient mean must not overflow (1024
- * samples of up to 4095 need a 32-bit sum). */
+ * reject corrupted frames, and the ambient mean must not overflow (128
+ * samples of up to 4095 need more than 16 bits). */
 #include "mcu_test.h"
 
 #include <stdint.h>
@@ -116,22 +116,27 @@ MT_TEST(bad_check_nibble_is_rejected)
     }
 }
 
-MT_TEST(ambient_mean_of_1024_full_scale_samples)
+MT_TEST(ambient_mean_of_128_full_scale_samples_per_receiver)
 {
     unsigned k;
     unsigned i;
     rab_rx_init(&rx);
     rab_rx_ambient_start(&rx);
     MT_CHECK(rab_rx_ambient_busy(&rx));
-    for (k = 0; k < (1u << RAB_RX_AMBIENT_SLOTS_LOG2); ++k) {
+    for (k = 0; k < RAB_RX_AMBIENT_SLOTS; ++k) {
         /* Receiver 0: full scale all the time; receiver i > 0 alternates
-         * 4095 - i and 4096 - i: mean 4095 - i + 0.5, floored. */
+         * 4095 - i and 4096 - i every round of the 12 receivers (one
+         * sampled per slot): 64 samples of each, mean 4095 - i + 0.5, floored. */
         sample[0] = 4095u;
         for (i = 1; i < RAB_AIR_RECEIVERS; ++i) {
-            sample[i] = (uint16_t)(4095u - i + (k & 1u));
+            sample[i] = (uint16_t)(4095u - i + ((k / RAB_AIR_RECEIVERS) & 1u));
         }
         rab_rx_slot(&rx, sample);
     }
+    /* The sums are complete; the means wait for the main loop. */
+    MT_CHECK(rab_rx_ambient_busy(&rx));
+    MT_CHECK_EQ(rx.thr[0], RAB_RX_MARGIN_DEFAULT);
+    rab_rx_commit(&rx);
     MT_CHECK(!rab_rx_ambient_busy(&rx));
     MT_CHECK_EQ(rx.ambient[0], 4095);
     for (i = 1; i < RAB_AIR_RECEIVERS; ++i) {
@@ -159,7 +164,7 @@ static const mt_test tests[] = {
     MT_ENTRY(frames_of_every_length_decode),
     MT_ENTRY(back_to_back_frames),
     MT_ENTRY(bad_check_nibble_is_rejected),
-    MT_ENTRY(ambient_mean_of_1024_full_scale_samples),
+    MT_ENTRY(ambient_mean_of_128_full_scale_samples_per_receiver),
     MT_ENTRY(ok_counter_counts_messages),
 };
 MT_MAIN(tests)

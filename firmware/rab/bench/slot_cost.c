@@ -12,7 +12,11 @@
  *   both     tx12 and rx12 at once, frames aligned (the heaviest combination)
  *   typical  one broadcast (register 14) + one sender seen by receivers 0..3
  *   mixed    headers, frame ends and violations in one slot (run_mixed)
- *   ambient  idle during the ambient measurement (register 16)
+ *   ambient  idle during the ambient measurement (register 16): 4 whole
+ *            measurements; the last slot of each goes to bench_ambend, and the
+ *            main loop's rab_rx_commit that finishes it to bench_finish
+ *   mixed-ambient  mixed, with an ambient measurement running all the time
+ *            (restarted as soon as the main loop has finished the last one)
  * A scenario name ending in "-board" runs it through rab_board_slot_mask
  * (wrappers board_*) instead of rab_board_slot (bench_*).
  * Each slot of a frame goes through the never-inlined wrapper of its kind,
@@ -37,9 +41,9 @@
 
 typedef uint16_t (*slot_fn)(rab_board_t *, const uint16_t *);
 
-enum { K_START, K_HDR, K_DET, K_FIRST, K_SECOND, K_DONE, K_CLOSE, K_TAIL, K_MIXED, K_REST, K_TAKE, K_COMPUTE, K_STORE, K_SEND, K_QUEUE, K_N };
-static const char *const names[K_N] = {"start", "hdr",  "det",   "first", "second", "done",   "close",
-                                       "tail",  "mixed", "rest", "take",  "compute", "store", "send", "queue"};
+enum { K_START, K_HDR, K_DET, K_FIRST, K_SECOND, K_DONE, K_CLOSE, K_TAIL, K_MIXED, K_REST, K_AMBEND, K_TAKE, K_COMPUTE, K_STORE, K_SEND, K_QUEUE, K_FINISH, K_N };
+static const char *const names[K_N] = {"start", "hdr",  "det",   "first", "second", "done",   "close", "tail", "mixed",
+                                       "rest",  "ambend", "take", "compute", "store", "send", "queue", "finish"};
 
 /* bench_*: rab_board_slot (chips by thresholding the samples: the host model,
  * the tests); board_*: rab_board_slot_mask (chips from the digital receiver
@@ -60,8 +64,10 @@ WRAP(close)
 WRAP(tail)
 WRAP(mixed)
 WRAP(rest)
+WRAP(ambend)
 static bool bench_take(rab_board_t *b, rab_raw_t *r) { return rab_board_take(b, r); }
 static void bench_compute(const rab_board_t *b, const rab_raw_t *r, rab_msg_t *m) { rab_board_compute(b, r, m); }
+static void bench_finish(rab_board_t *b) { rab_rx_commit(&b->rx); }
 
 static void bench_store(rab_board_t *b, uint8_t e, uint32_t data) { rab_tx_store(&b->tx, e, data, 32u); }
 static void bench_send(rab_board_t *b) { rab_tx_send_stored(&b->tx, 32u); }
@@ -71,10 +77,10 @@ static unsigned long calls[K_N];
 static volatile uint16_t sink;
 
 /* Volatile pointers: the compiler cannot inline the wrappers away. */
-static slot_fn volatile f_slot[K_TAKE] = {bench_start, bench_hdr,  bench_det,   bench_first, bench_second,
-                                          bench_done,  bench_close, bench_tail, bench_mixed, bench_rest};
-static const slot_fn f_board[K_TAKE] = {board_start, board_hdr,  board_det,   board_first, board_second,
-                                        board_done,  board_close, board_tail, board_mixed, board_rest};
+static slot_fn volatile f_slot[K_TAKE] = {bench_start, bench_hdr,  bench_det,   bench_first, bench_second, bench_done,
+                                          bench_close, bench_tail, bench_mixed, bench_rest,  bench_ambend};
+static const slot_fn f_board[K_TAKE] = {board_start, board_hdr,  board_det,   board_first, board_second, board_done,
+                                        board_close, board_tail, board_mixed, board_rest,  board_ambend};
 static const char *prefix = "bench";
 
 /* The chip mask the ISR would read from the receivers (board_* only). */
@@ -93,6 +99,8 @@ static void (*volatile f_compute)(const rab_board_t *, const rab_raw_t *, rab_ms
 static void (*volatile f_store)(rab_board_t *, uint8_t, uint32_t) = bench_store;
 static void (*volatile f_send)(rab_board_t *) = bench_send;
 static void (*volatile f_queue)(rab_board_t *, uint32_t) = bench_queue;
+static void (*volatile f_finish)(rab_board_t *) = bench_finish;
+static int g_ambient; /* mixed-ambient: keep a measurement running */
 
 /* Register 15 as the host uses it: the 12 emitters' data (registers 0..11,
  * one store each), then the send. I2C interrupt context. */
@@ -186,6 +194,9 @@ static void run_mixed(rab_board_t *b)
             if (p == 5u) {
                 request12(b, n);
             }
+            if (g_ambient && !rab_rx_ambient_busy(&b->rx)) {
+                rab_rx_ambient_start(&b->rx); /* register 16, I2C interrupt */
+            }
             for (i = 0u; i < RAB_AIR_RECEIVERS; ++i) {
                 uint32_t g = i >> 2;
                 uint32_t u = t - off[g]; /* slots since this group's first frame started */
@@ -244,20 +255,29 @@ int main(int argc, char **argv)
         run(&b, 2, 2);
     } else if (strcmp(sc, "mixed") == 0) {
         run_mixed(&b);
+    } else if (strcmp(sc, "mixed-ambient") == 0) {
+        g_ambient = 1;
+        run_mixed(&b);
     } else if (strcmp(sc, "ambient") == 0) {
-        rab_rx_ambient_start(&b.rx); /* 1024 slots; the last one also sets the thresholds */
-        for (j = 0; j < 1000; ++j) {
+        for (j = 0; j < 4; ++j) {
             uint16_t s[RAB_AIR_RECEIVERS];
+            uint16_t k;
             uint8_t i;
-            for (i = 0u; i < RAB_AIR_RECEIVERS; ++i) {
-                s[i] = (uint16_t)LOW;
+            rab_rx_ambient_start(&b.rx); /* 153.6 ms, then rab_rx_commit sets the means */
+            for (k = 0u; k < RAB_RX_AMBIENT_SLOTS; ++k) {
+                int c = k + 1u == RAB_RX_AMBIENT_SLOTS ? K_AMBEND : K_TAIL;
+                for (i = 0u; i < RAB_AIR_RECEIVERS; ++i) {
+                    s[i] = (uint16_t)(LOW + ((k + i) & 7u));
+                }
+                set_on(&b, s);
+                sink = (*f_slot[c])(&b, s);
+                ++calls[c];
             }
-            set_on(&b, s);
-            sink = (*f_slot[K_TAIL])(&b, s);
-            ++calls[K_TAIL];
+            (*f_finish)(&b);
+            ++calls[K_FINISH];
         }
     } else {
-        fprintf(stderr, "usage: %s idle|tx12|rx12|both|typical|mixed|ambient[-board]\n", argv[0]);
+        fprintf(stderr, "usage: %s idle|tx12|rx12|both|typical|mixed|mixed-ambient|ambient[-board]\n", argv[0]);
         return 2;
     }
     printf("calls:");

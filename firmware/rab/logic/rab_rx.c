@@ -54,26 +54,39 @@ void rab_rx_set_bits(rab_rx_t *rx, uint8_t bits)
 void rab_rx_ambient_start(rab_rx_t *rx)
 {
     memset(rx->amb_sum, 0, sizeof rx->amb_sum);
-    rx->amb_left = (uint16_t)(1u << RAB_RX_AMBIENT_SLOTS_LOG2);
+    rx->amb_done = 0u;
+    rx->amb_next = 0u;
+    rx->amb_left = (uint16_t)(1u << RAB_RX_AMBIENT_SAMPLES_LOG2);
 }
 
 bool rab_rx_ambient_busy(const rab_rx_t *rx)
 {
-    return rx->amb_left != 0u;
+    return rx->amb_left != 0u || rx->amb_done != 0u;
 }
 
+/* Slot interrupt: one receiver per slot, in turn. */
 static void ambient_step(rab_rx_t *rx, const uint16_t *s)
+{
+    uint8_t i = rx->amb_next;
+    rx->amb_sum[i] += s[i];
+    if (++i == (uint8_t)RAB_AIR_RECEIVERS) {
+        i = 0u;
+        if (--rx->amb_left == 0u) {
+            rx->amb_done = 1u;
+        }
+    }
+    rx->amb_next = i;
+}
+
+/* Main loop (rab_rx_commit): the means and the thresholds. */
+static void ambient_finish(rab_rx_t *rx)
 {
     uint8_t i;
     for (i = 0u; i < RAB_AIR_RECEIVERS; ++i) {
-        rx->amb_sum[i] += s[i];
+        rx->ambient[i] = (uint16_t)(rx->amb_sum[i] >> RAB_RX_AMBIENT_SAMPLES_LOG2);
     }
-    if (--rx->amb_left == 0u) {
-        for (i = 0u; i < RAB_AIR_RECEIVERS; ++i) {
-            rx->ambient[i] = (uint16_t)(rx->amb_sum[i] >> RAB_RX_AMBIENT_SLOTS_LOG2);
-        }
-        set_thresholds(rx);
-    }
+    set_thresholds(rx);
+    rx->amb_done = 0u;
 }
 
 /* One slot with its chip mask m known (bit i = receiver i sees the carrier). */
@@ -316,6 +329,9 @@ void rab_rx_commit(rab_rx_t *rx)
     rx->ok_pend = 0u;
     rx->bad_pend = 0u;
     rx->lost_pend = 0u;
+    if (rx->amb_done != 0u) {
+        ambient_finish(rx);
+    }
 }
 
 bool rab_rx_pop(rab_rx_t *rx, rab_raw_t *out)

@@ -48,7 +48,11 @@
 #define RAB_RX_ENDS 16u               /* frame-end events waiting for the main loop (power of 2) */
 #define RAB_RX_END_RING 128u          /* > the longest frame after its header (72 chips) */
 #define RAB_RX_MARGIN_DEFAULT 64u     /* ADC counts above ambient for "carrier on" */
-#define RAB_RX_AMBIENT_SLOTS_LOG2 10u /* ambient = mean of 1024 slots (102.4 ms) */
+#define RAB_RX_AMBIENT_SAMPLES_LOG2 7u /* ambient = mean of 128 samples per receiver */
+/* The ambient measurement samples one receiver per slot, in turn: 12 x 128
+ * slots = 153.6 ms, receiver i every 1.2 ms (15 periods of 100 Hz lamp
+ * flicker, its phases evenly covered: 25 samples per 30 ms). */
+#define RAB_RX_AMBIENT_SLOTS ((uint16_t)(RAB_AIR_RECEIVERS << RAB_RX_AMBIENT_SAMPLES_LOG2))
 
 typedef struct {
     uint32_t data;
@@ -100,7 +104,9 @@ typedef struct {
     volatile uint8_t end_head;           /* frame-end events written (wraps) */
     volatile uint8_t end_tail;           /* events taken, written by the main loop */
     volatile uint16_t lost_n;            /* events dropped (queue full), frames aborted (wraps) */
-    uint16_t amb_left;                   /* slots left in the ambient measurement */
+    uint16_t amb_left;                   /* rounds of the 12 receivers left in the ambient measurement */
+    uint8_t amb_next;                    /* receiver the next ambient slot samples */
+    volatile uint8_t amb_done;           /* sums complete, ambient[] and thr[] not yet set (rab_rx_commit) */
     uint32_t amb_sum[RAB_AIR_RECEIVERS];
     /* Main loop only. */
     rab_rx_dec_t dec[RAB_AIR_RECEIVERS]; /* decodes waiting for their group window, oldest first */
@@ -120,7 +126,12 @@ void rab_rx_init(rab_rx_t *rx);
  * (counted as lost). Same context as rab_rx_slot (the I2C interrupt). */
 void rab_rx_set_bits(rab_rx_t *rx, uint8_t bits);
 
-/* Starts measuring the ambient level (mean over 2^RAB_RX_AMBIENT_SLOTS_LOG2 slots). */
+/* Starts measuring the ambient level (register 16): for RAB_RX_AMBIENT_SLOTS
+ * slots the slot interrupt adds one receiver's sample per slot (one 32-bit
+ * addition, not twelve); the next
+ * rab_rx_commit (main loop, interrupts masked) then sets ambient[] to the
+ * means and the thresholds from them, so no slot carries the divisions.
+ * Busy until then. Same context as rab_rx_slot (the I2C interrupt). */
 void rab_rx_ambient_start(rab_rx_t *rx);
 bool rab_rx_ambient_busy(const rab_rx_t *rx);
 
@@ -141,7 +152,8 @@ uint16_t rab_rx_slot_mask(rab_rx_t *rx, uint16_t on, const uint16_t peak[RAB_AIR
  * message (false: none yet). Needs no masking against rab_rx_slot. */
 bool rab_rx_take(rab_rx_t *rx, rab_raw_t *out);
 
-/* Main loop, with the I2C interrupt masked: updates rx_ok, rx_bad, lost. */
+/* Main loop, with the I2C interrupt masked: updates rx_ok, rx_bad, lost, and
+ * ends a finished ambient measurement (ambient[], thr[]). */
 void rab_rx_commit(rab_rx_t *rx);
 
 /* rab_rx_take + rab_rx_commit (for callers in one context, e.g. tests). */

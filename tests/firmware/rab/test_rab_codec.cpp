@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 #include "rab_test_util.hpp"
@@ -227,13 +228,62 @@ TEST(RabCodec, AmbientMeasurementRaisesTheThreshold) {
   rab_rx_ambient_start(&rx);
   uint16_t s[RAB_AIR_RECEIVERS];
   for (auto& v : s) v = 500;
-  for (unsigned k = 0; k < (1u << RAB_RX_AMBIENT_SLOTS_LOG2); ++k) {
+  for (unsigned k = 0; k < RAB_RX_AMBIENT_SLOTS; ++k) {
     EXPECT_TRUE(rab_rx_ambient_busy(&rx));
     rab_rx_slot(&rx, s);
   }
+  // The slot interrupt only adds; the means and thresholds are the main loop's.
+  EXPECT_TRUE(rab_rx_ambient_busy(&rx));
+  EXPECT_EQ(rx.thr[7], RAB_RX_MARGIN_DEFAULT);
+  rab_rx_commit(&rx);
   EXPECT_FALSE(rab_rx_ambient_busy(&rx));
   EXPECT_EQ(rx.ambient[7], 500u);
   EXPECT_EQ(rx.thr[7], 500u + RAB_RX_MARGIN_DEFAULT);
   // A frame well above the new threshold (3000 > 564) still decodes.
   EXPECT_EQ(feed_one(rx, 7, encode_chips(0x77, 16, 0)).size(), 1u);
+}
+
+TEST(RabCodec, AmbientIsThePerReceiverMeanOfItsOwnSamples) {
+  // Receiver i sees 100 * i + a ripple: each receiver is sampled in its own
+  // slots (one per slot, in turn), and its mean must be exactly its own.
+  rab_rx_t rx = make_rx(16);
+  rab_rx_commit(&rx);  // nothing to finish: no change
+  EXPECT_EQ(rx.ambient[3], 0u);
+  rab_rx_ambient_start(&rx);
+  uint16_t s[RAB_AIR_RECEIVERS];
+  std::array<uint32_t, RAB_AIR_RECEIVERS> sum{};
+  std::array<uint32_t, RAB_AIR_RECEIVERS> n{};
+  for (unsigned k = 0; k < RAB_RX_AMBIENT_SLOTS; ++k) {
+    for (unsigned i = 0; i < RAB_AIR_RECEIVERS; ++i) s[i] = static_cast<uint16_t>(100 * i + (k * 7 + i) % 11);
+    const unsigned i = k % RAB_AIR_RECEIVERS;  // the receiver this slot samples, as documented
+    sum[i] += s[i];
+    ++n[i];
+    rab_rx_slot(&rx, s);
+  }
+  rab_rx_commit(&rx);
+  for (unsigned i = 0; i < RAB_AIR_RECEIVERS; ++i) {
+    EXPECT_EQ(n[i], 1u << RAB_RX_AMBIENT_SAMPLES_LOG2) << i;
+    EXPECT_EQ(rx.ambient[i], sum[i] / n[i]) << i;
+    EXPECT_EQ(rx.thr[i], sum[i] / n[i] + RAB_RX_MARGIN_DEFAULT) << i;
+  }
+}
+
+TEST(RabCodec, AmbientRestartedBeforeTheMainLoopFinishesIt) {
+  // Register 16 written again between the last slot and rab_rx_commit: the
+  // old sums are dropped, the new measurement runs its whole length.
+  rab_rx_t rx = make_rx(16);
+  uint16_t s[RAB_AIR_RECEIVERS];
+  for (auto& v : s) v = 900;
+  rab_rx_ambient_start(&rx);
+  for (unsigned k = 0; k < RAB_RX_AMBIENT_SLOTS; ++k) rab_rx_slot(&rx, s);
+  rab_rx_ambient_start(&rx);
+  rab_rx_commit(&rx);
+  EXPECT_TRUE(rab_rx_ambient_busy(&rx));
+  EXPECT_EQ(rx.ambient[0], 0u);
+  for (auto& v : s) v = 200;
+  for (unsigned k = 0; k < RAB_RX_AMBIENT_SLOTS; ++k) rab_rx_slot(&rx, s);
+  rab_rx_commit(&rx);
+  EXPECT_FALSE(rab_rx_ambient_busy(&rx));
+  EXPECT_EQ(rx.ambient[0], 200u);
+  EXPECT_EQ(rx.ambient[11], 200u);
 }
