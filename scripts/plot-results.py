@@ -323,7 +323,8 @@ def cmd_chain(args):
     if plt:
         fig, ax = plt.subplots(figsize=(6.4, 4.2))
         colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-        tmax = max([1.0] + [p[0] for e in sets for key in ("chain", "first") for p in e[key]])
+        # a margin after the last event, so that its step is visible
+        tmax = 1.25 * max([1.0] + [p[0] for e in sets for key in ("chain", "first") for p in e[key]])
         for i, e in enumerate(sets):
             colour = colours[i % len(colours)]
             for key, style, what in (("chain", "--", "chain complete"), ("first", ":", "1st sequence")):
