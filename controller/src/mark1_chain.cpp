@@ -7,13 +7,8 @@
 
 namespace tsswarm::controller {
 
-using mark1::Heard;
-using mark1::Message;
-using mark1::Sender;
-using mark1::V2;
-
 namespace {
-constexpr double kNtfMemoryS = 20.0;     // one G_NTF per runner and visit
+constexpr double kNtfMemoryS = 20.0;     // one G_NTF / SEQ_NTF per runner and visit
 constexpr double kEchoS = 1.0;           // a guardian echoes an INH this long
 constexpr double kCloseTimeoutS = 10.0;   // a handover the guardian does not take is dropped
 constexpr double kDegToRad = mark1::kPi / 180.0;
@@ -119,6 +114,48 @@ bool Mark1Controller::State::tail_protocol(Message& m, double dir_bearing, bool 
 
 // ---------------------------------------------------------------- guardian
 
+bool Mark1Controller::State::first_report(std::uint8_t runner_id) {
+  for (const auto& [id, t] : ntf_done)
+    if (id == runner_id && now - t < kNtfMemoryS) return false;
+  ntf_done.emplace_back(runner_id, now);
+  return true;
+}
+
+void Mark1Controller::State::prune_reports() {
+  std::erase_if(ntf_done, [&](const auto& e) { return now - e.second > kNtfMemoryS; });
+}
+
+void Mark1Controller::State::hear_inhibition_requests() {
+  for (const auto& h : per.heard)
+    if (h.from == Sender::runner && h.msg.inh && h.msg.colour == colour) {
+      echo_id = h.msg.id;
+      echo_until = now + kEchoS;
+    }
+}
+
+bool Mark1Controller::State::guardian_tail_step(Message& m) {
+  if (!g_tail) return false;
+  // A guardian's branch starts on its right-hand side.
+  if (tail_protocol(m, -mark1::kPi / 2, true)) {
+    g_tail = false;
+    m.tail = false;
+    m.req_res = false;
+    m.id = dev.robot_id;
+    out_dir.reset();
+  }
+  return m.req_res;
+}
+
+void Mark1Controller::State::echo_inhibition(Message& m) {
+  if (now >= echo_until) return;
+  m.inh = true;
+  m.id = static_cast<std::uint8_t>(echo_id);
+  if (out_dir) {
+    out_dir->inh = true;
+    out_dir->id = m.id;
+  }
+}
+
 void Mark1Controller::State::guardian_step() {
   stop();
   // G_NTF: a runner that performed our task reports its feedback.
@@ -126,12 +163,7 @@ void Mark1Controller::State::guardian_step() {
     // Addressed by the task colour (the RAB range cannot tell our runners
     // from another guardian's).
     if (h.from != Sender::runner || h.msg.req_res || h.msg.tail || h.msg.inh) continue;
-    if (h.msg.colour != colour) continue;
-    bool seen = false;
-    for (auto& [id, t] : ntf_done)
-      if (id == h.msg.id && now - t < kNtfMemoryS) seen = true;
-    if (seen) continue;
-    ntf_done.emplace_back(h.msg.id, now);
+    if (h.msg.colour != colour || !first_report(h.msg.id)) continue;
     if (conf) continue;
     if (h.msg.dir_feed) {
       conf = true;
@@ -140,14 +172,8 @@ void Mark1Controller::State::guardian_step() {
       cnd = std::min(mark1::kMaxCnd, h.msg.cnd_cnt + 1);
     }
   }
-  std::erase_if(ntf_done, [&](const auto& e) { return now - e.second > kNtfMemoryS; });
-
-  // Inhibition: echo a runner's INH, addressed to it.
-  for (const auto& h : per.heard)
-    if (h.from == Sender::runner && h.msg.inh && h.msg.colour == colour) {
-      echo_id = h.msg.id;
-      echo_until = now + kEchoS;
-    }
+  prune_reports();
+  hear_inhibition_requests();
 
   // A tail asks us to close its branch.
   if (!in_chain) {
@@ -177,26 +203,7 @@ void Mark1Controller::State::guardian_step() {
   m.est = g_est;
   m.brn = brn;
   m.tail = g_tail;
-  bool addressed = false;
-  if (g_tail) {
-    // A new branch starts on the guardian's right-hand side.
-    if (tail_protocol(m, -mark1::kPi / 2, true)) {
-      g_tail = false;
-      m.tail = false;
-      m.req_res = false;
-      m.id = dev.robot_id;
-      out_dir.reset();
-    }
-    addressed = m.req_res;
-  }
-  if (!addressed && now < echo_until) {
-    m.inh = true;
-    m.id = static_cast<std::uint8_t>(echo_id);
-    if (out_dir) {
-      out_dir->inh = true;
-      out_dir->id = m.id;
-    }
-  }
+  if (!guardian_tail_step(m)) echo_inhibition(m);
   out_all = m;
 }
 

@@ -9,8 +9,6 @@
 
 namespace tsswarm::controller {
 
-using mark1::V2;
-
 const char* role_name(Role r) {
   switch (r) {
     case Role::runner: return "runner";

@@ -8,11 +8,6 @@
 
 namespace tsswarm::controller {
 
-using mark1::Heard;
-using mark1::Message;
-using mark1::Sender;
-using mark1::V2;
-
 namespace {
 constexpr double kGuardianContactCm = 20.0;  // a G_ADV this close is "reaching the guardian"
 constexpr double kTdirRangeCm = 25.0;        // T_DIR farther than this is not for us

@@ -13,6 +13,13 @@
 
 namespace tsswarm::controller {
 
+// The controller's sources (mark1_*.cpp, mark2_guardian.cpp) name these
+// without the prefix.
+using mark1::Heard;
+using mark1::Message;
+using mark1::Sender;
+using mark1::V2;
+
 struct Mark1Controller::State {
   State(const hal::RobotDevices& d, const Mark1Params& p);
 
@@ -174,6 +181,13 @@ struct Mark1Controller::State {
   void start_approach(std::uint8_t code, int guardian);
   void set_mode(RunnerMode m);
   mark1::Message runner_message() const;
+
+  // guardian helpers (Mark I and Mark II, mark1_chain.cpp)
+  bool first_report(std::uint8_t runner_id);  // a runner's report not yet applied this visit
+  void prune_reports();
+  void hear_inhibition_requests();           // INH from runners at our task: echo them
+  bool guardian_tail_step(mark1::Message& m);  // our own branch's T protocol; true = m addressed
+  void echo_inhibition(mark1::Message& m);   // the INH echo, on m and on the T_DIR
 
   // chain helpers
   const mark1::Heard* find_member(std::uint8_t brn, std::uint8_t link_no) const;

@@ -22,16 +22,10 @@
 
 namespace tsswarm::controller {
 
-using mark1::Heard;
-using mark1::Message;
-using mark1::Sender;
-
 namespace {
 constexpr std::uint8_t kElectCandidate = 0;
 constexpr std::uint8_t kElectNothing = 1;
 constexpr std::uint8_t kElectLabel = 3;
-constexpr double kNtfMemoryS = 20.0;  // one SEQ_NTF per runner and visit
-constexpr double kEchoS = 1.0;        // a guardian echoes an INH this long
 constexpr double kAckS = 3.0;         // a guardian acknowledges the tail it accepted this long
 }  // namespace
 
@@ -95,21 +89,11 @@ void Mark1Controller::State::guardian_step_mark2() {
   // verdict on the candidate it tested (addressed by our task's colour).
   for (const auto& h : per.heard) {
     if (h.from != Sender::runner || !h.msg.seq_ntf || h.msg.colour != colour) continue;
-    bool seen = false;
-    for (auto& [id, t] : ntf_done)
-      if (id == h.msg.id && now - t < kNtfMemoryS) seen = true;
-    if (seen) continue;
-    ntf_done.emplace_back(h.msg.id, now);
+    if (!first_report(h.msg.id)) continue;
     if (phase == Mark2Phase::search) search->on_report(h.msg.m4pi, h.msg.dir_feed);
   }
-  std::erase_if(ntf_done, [&](const auto& e) { return now - e.second > kNtfMemoryS; });
-
-  // Inhibition: echo a runner's INH, addressed to it (as in Mark I).
-  for (const auto& h : per.heard)
-    if (h.from == Sender::runner && h.msg.inh && h.msg.colour == colour) {
-      echo_id = h.msg.id;
-      echo_until = now + kEchoS;
-    }
+  prune_reports();
+  hear_inhibition_requests();  // as in Mark I
 
   // Another guardian's branch reaches us: its tail hands over. Its last
   // member is our ring predecessor from now on.
@@ -167,32 +151,14 @@ void Mark1Controller::State::guardian_step_mark2() {
   complete = phase != Mark2Phase::election;
 
   Message m = guardian_ring_message();
-  bool addressed = false;
-  if (g_tail) {
-    // Our own branch starts on the guardian's right-hand side (as Mark I's).
-    if (tail_protocol(m, -mark1::kPi / 2, true)) {
-      g_tail = false;
-      m.tail = false;
-      m.req_res = false;
-      m.id = dev.robot_id;
-      out_dir.reset();
-    }
-    addressed = m.req_res;
-  }
+  bool addressed = guardian_tail_step(m);  // our own branch, as Mark I's
   if (!addressed && now < ack_until) {  // T_RES to the tail whose branch we accepted
     m.req_res = true;
     m.id = static_cast<std::uint8_t>(ack_id);
     addressed = true;
     out_dir.reset();
   }
-  if (!addressed && now < echo_until) {
-    m.inh = true;
-    m.id = static_cast<std::uint8_t>(echo_id);
-    if (out_dir) {
-      out_dir->inh = true;
-      out_dir->id = m.id;
-    }
-  }
+  if (!addressed) echo_inhibition(m);
   out_all = m;
 }
 
