@@ -14,7 +14,12 @@
 # Build time: every executable reuses the tree's one precompiled header of
 # GoogleTest and the common standard headers (PCH_JSON: the one that adds
 # nlohmann/json, for tests whose libraries' headers include it), see
-# TsswarmPrecompiledHeaders.cmake.
+# TsswarmPrecompiledHeaders.cmake. With TSSWARM_UNITY_TESTS (on in the
+# presets) each executable's sources compile as one unity file: a third less
+# compile time for the tests (host, measured: 383 against 577 CPU-s). NO_UNITY
+# keeps a target out: one whose files share names in their anonymous
+# namespaces, or whose fixtures live there (GCC's -Wsubobject-linkage fires
+# once the .cpp files are included into one).
 include(TsswarmPrecompiledHeaders)  # (the top level includes it too)
 if(CMAKE_CROSSCOMPILING)
   set(_tsswarm_discovery_default PRE_TEST)
@@ -24,9 +29,10 @@ endif()
 set(TSSWARM_GTEST_DISCOVERY_MODE ${_tsswarm_discovery_default} CACHE STRING
     "When gtest_discover_tests lists the test cases: POST_BUILD or PRE_TEST")
 set_property(CACHE TSSWARM_GTEST_DISCOVERY_MODE PROPERTY STRINGS POST_BUILD PRE_TEST)
+option(TSSWARM_UNITY_TESTS "Compile each test executable's sources as unity batches (build time only)" OFF)
 
 function(tsswarm_add_test)
-  cmake_parse_arguments(T "PCH_JSON" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "PCH_JSON;NO_UNITY" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT T_LABEL MATCHES "^(unit|component|scenario)$")
     message(FATAL_ERROR "tsswarm_add_test(${T_NAME}): LABEL must be unit, component or scenario")
   endif()
@@ -36,6 +42,9 @@ function(tsswarm_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   tsswarm_warnings(${T_NAME})
+  if(TSSWARM_UNITY_TESTS AND NOT T_NO_UNITY)
+    set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   if(T_PCH_JSON)
     tsswarm_pch_reuse(${T_NAME} JSON)
   else()

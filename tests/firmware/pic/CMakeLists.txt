@@ -18,7 +18,7 @@ set_target_properties(tsswarm_epl_c11_check PROPERTIES C_STANDARD 11 C_STANDARD_
                                                        C_EXTENSIONS OFF)
 tsswarm_warnings(tsswarm_epl_c11_check CONVERSION)
 
-tsswarm_add_test(NAME test_firmware_pic LABEL unit
+tsswarm_add_test(NAME test_firmware_pic LABEL unit NO_UNITY
   SOURCES test_epl_codec.cpp test_epl_can.cpp test_link_parser.cpp test_watchdog.cpp
           test_stepper.cpp test_ircom.cpp test_sensors_tone.cpp test_control_step.cpp test_tone_pcm.cpp
           test_si3000.cpp

@@ -9,7 +9,7 @@ target_include_directories(test_robot_runtime_unit PRIVATE ${CMAKE_CURRENT_SOURC
 # on their fake buses (it borrows the other areas' test rigs: the RAB rig,
 # the firmware peer, the frame renderer).
 if(TARGET tsswarm_robot_board AND TARGET tsswarm_test_pic_peer)
-  tsswarm_add_test(NAME test_robot_hal_conformance LABEL component TIMEOUT 120
+  tsswarm_add_test(NAME test_robot_hal_conformance LABEL component TIMEOUT 120 NO_UNITY
     SOURCES test_hal_conformance.cpp conformance_sim.cpp conformance_board.cpp
     LIBS tsswarm::sim tsswarm_robot_board tsswarm_test_pic_peer)
   target_include_directories(test_robot_hal_conformance PRIVATE
