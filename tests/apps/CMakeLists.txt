@@ -40,7 +40,7 @@ tsswarm_add_test(NAME test_app_tams LABEL component PCH_JSON
 target_compile_definitions(test_app_tams PRIVATE TSSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Whole Mark I runs with the chain monitor (docs/controller-mark1.md).
-tsswarm_add_test(NAME test_app_scenario LABEL scenario PCH_JSON NO_UNITY
+tsswarm_add_test(NAME test_app_scenario LABEL scenario PCH_JSON
   SOURCES test_mark1_scenario.cpp test_mark2_scenario.cpp
   LIBS tsswarm_app)
 target_compile_definitions(test_app_scenario PRIVATE TSSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,25 +6,12 @@
 
 #include <sstream>
 
-#include "tsswarm/app/experiment_file.hpp"
-#include "tsswarm/app/runner.hpp"
+#include "scenario_run.hpp"
 
 namespace tsswarm::app {
 namespace {
 
-const std::filesystem::path kSource = TSSWARM_SOURCE_DIR;
-
-TaskSequencingReport run_mark1_3(std::uint64_t seed, double loss, double cap_s) {
-  Experiment e = parse_experiment_file(kSource / "experiments/mark1-3.toml");
-  e.world.seed = seed;
-  e.world.rab.loss_probability = loss;
-  e.duration_s = cap_s;
-  e.output.quiet = true;
-  std::ostringstream progress;
-  const auto out = run_experiment(e, progress, false, {.write_outputs = false, .on_step = {}});
-  EXPECT_TRUE(out.task_sequencing.has_value());
-  return out.task_sequencing.value_or(TaskSequencingReport{});
-}
+using testing::run_scenario;
 
 void expect_invariants(const TaskSequencingReport& r, double cap_s) {
   ASSERT_TRUE(r.invariants.has_value());
@@ -40,7 +27,7 @@ void expect_invariants(const TaskSequencingReport& r, double cap_s) {
 // the chain is built and the swarm completes correct sequences; all 10
 // within the cap.
 TEST(Mark1Scenario, FixedSeedBuildsTheChainAndCompletesSequences) {
-  const auto r = run_mark1_3(2, 0.05, 2400);
+  const auto r = run_scenario("mark1-3.toml", 2, 0.05, 2400);
   ASSERT_TRUE(r.chain_complete_s.has_value()) << r.failure_cause.value_or("");
   EXPECT_GT(*r.chain_complete_s, 0.0);
   ASSERT_GE(r.sequences(), 1) << r.failure_cause.value_or("");
@@ -61,7 +48,7 @@ TEST(Mark1Scenario, FixedSeedBuildsTheChainAndCompletesSequences) {
 TEST(Mark1Scenario, InvariantsHoldAtEveryStepOfLongRuns) {
   for (const std::uint64_t seed : {1u, 3u}) {
     SCOPED_TRACE(seed);
-    const auto r = run_mark1_3(seed, 0.20, 2400);
+    const auto r = run_scenario("mark1-3.toml", seed, 0.20, 2400);
     expect_invariants(r, 2400);
     if (!r.success) {
       EXPECT_TRUE(r.failure_cause.has_value());

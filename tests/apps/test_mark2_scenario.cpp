@@ -7,28 +7,14 @@
 // the candidate within the bound after a switch.
 #include <gtest/gtest.h>
 
-#include <sstream>
 
-#include "tsswarm/app/experiment_file.hpp"
-#include "tsswarm/app/runner.hpp"
+#include "scenario_run.hpp"
 #include "tsswarm/controller/mark2_search.hpp"
 
 namespace tsswarm::app {
 namespace {
 
-const std::filesystem::path kSource = TSSWARM_SOURCE_DIR;
-
-TaskSequencingReport run_mark2(const char* file, std::uint64_t seed, double loss, double cap_s) {
-  Experiment e = parse_experiment_file(kSource / "experiments" / file);
-  e.world.seed = seed;
-  e.world.rab.loss_probability = loss;
-  e.duration_s = cap_s;
-  e.output.quiet = true;
-  std::ostringstream progress;
-  const auto out = run_experiment(e, progress, false, {.write_outputs = false, .on_step = {}});
-  EXPECT_TRUE(out.task_sequencing.has_value());
-  return out.task_sequencing.value_or(TaskSequencingReport{});
-}
+using testing::run_scenario;
 
 void expect_invariants(const TaskSequencingReport& r) {
   ASSERT_TRUE(r.invariants.has_value());
@@ -48,7 +34,7 @@ void expect_invariants(const TaskSequencingReport& r) {
 // candidates 0, 1, ... in order up to the hidden sequence and stops there,
 // and the swarm completes its 10 sequences.
 TEST(Mark2Scenario, FixedSeedElectsSearchesAndCompletesSequences) {
-  const auto r = run_mark2("mark2-3.toml", 1, 0.05, 6000);
+  const auto r = run_scenario("mark2-3.toml", 1, 0.05, 6000);
   ASSERT_TRUE(r.mark2.has_value());
   const auto& m = *r.mark2;
   ASSERT_TRUE(m.loop_closed_s.has_value()) << r.failure_cause.value_or("");
@@ -79,7 +65,7 @@ TEST(Mark2Scenario, FixedSeedElectsSearchesAndCompletesSequences) {
 TEST(Mark2Scenario, InvariantsHoldAtTwentyPercentLoss) {
   for (const std::uint64_t seed : {2u, 3u}) {
     SCOPED_TRACE(seed);
-    const auto r = run_mark2("mark2-3.toml", seed, 0.20, 3000);
+    const auto r = run_scenario("mark2-3.toml", seed, 0.20, 3000);
     expect_invariants(r);
     if (!r.success) {
       EXPECT_TRUE(r.failure_cause.has_value());

@@ -2,6 +2,7 @@
 // bytes are written out by hand from the figure, not computed with the codec.
 #include <gtest/gtest.h>
 
+#include "golden_message.hpp"
 #include "tsswarm/controller/mark1_message.hpp"
 
 namespace m1 = tsswarm::controller::mark1;
@@ -9,18 +10,8 @@ using tsswarm::hal::RabPayload;
 
 namespace {
 
-struct Golden {
-  const char* what;
-  m1::Message msg;
-  RabPayload bytes;
-  m1::Sender sender;
-};
-
-m1::Message make(auto&& f) {
-  m1::Message m;
-  f(m);
-  return m;
-}
+using m1::testing::Golden;
+using m1::testing::make;
 
 const Golden kGolden[] = {
     // G_ADV: guardian 0x2A, CND 0, CONF 1, colour green (2), isolated, BRN 0.

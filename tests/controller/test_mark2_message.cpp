@@ -3,6 +3,7 @@
 // from the table, not computed with the codec.
 #include <gtest/gtest.h>
 
+#include "golden_message.hpp"
 #include "tsswarm/controller/mark1_message.hpp"
 
 namespace m1 = tsswarm::controller::mark1;
@@ -11,18 +12,8 @@ using tsswarm::hal::RabPayload;
 
 namespace {
 
-struct Golden {
-  const char* what;
-  m1::Message msg;
-  RabPayload bytes;
-  m1::Sender sender;
-};
-
-m1::Message make(auto&& f) {
-  m1::Message m;
-  f(m);
-  return m;
-}
+using m1::testing::Golden;
+using m1::testing::make;
 
 // A guardian message as decode() returns it: in chain, BRN = its branch tag
 // COLOR - 1 (neither is sent).

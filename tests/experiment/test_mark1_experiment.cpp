@@ -5,7 +5,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "fake_tam_port.hpp"
+#include "experiment_fixture.hpp"
 #include "tsswarm/experiment/mark1_experiment.hpp"
 #include "tsswarm/experiment/task_draw.hpp"
 #include "tsswarm/protocol/tam_robot.h"
@@ -13,43 +13,16 @@
 namespace tsswarm::experiment {
 namespace {
 
+using testing::ExperimentFixture;
 using testing::FakeTamPort;
 
-class Mark1Experiments : public ::testing::Test {
+class Mark1Experiments : public ExperimentFixture<Mark1Experiment> {
  protected:
-  void start(int m, std::uint64_t seed = 1, SequencingParams p = {}) {
-    exp_ = std::make_unique<Mark1Experiment>(port, p);
-    exp_->init(seed, m);
-  }
-  Mark1Experiment& exp() { return *exp_; }
-  int hidden(int i) const { return exp_->record().hidden_tams[static_cast<std::size_t>(i)]; }
   // A TAM that is not the i-th of the hidden sequence.
   int other_than(int i) const { return (hidden(i) + 1) % exp_->tasks(); }
 
-  // Robot `id` drives into TAM k at time t_, answers HELLO, stays for the
-  // task duration and leaves; returns the verdict it heard.
-  std::optional<std::uint8_t> perform(int k, std::uint8_t id) {
-    exp().on_robot_entered(k, t_);
-    exp().step(t_);
-    EXPECT_EQ(port.now(k), TAM_ROBOT_HELLO);
-    t_ += 0.2;
-    exp().on_byte(k, id, t_);
-    exp().step(t_);
-    EXPECT_EQ(port.now(k), TAM_ROBOT_WORKING);
-    t_ += exp().params().task_duration_s;
-    exp().step(t_);
-    const auto verdict = port.now(k);
-    t_ += 0.5;
-    exp().on_robot_left(k, t_);
-    exp().step(t_);
-    EXPECT_EQ(port.now(k), std::nullopt);
-    t_ += 1.0;
-    return verdict;
-  }
-
-  FakeTamPort port;
-  std::unique_ptr<Mark1Experiment> exp_;
-  double t_ = 1.0;
+  // Robot `id` performs the task of TAM k; returns the verdict it heard.
+  std::optional<std::uint8_t> perform(int k, std::uint8_t id) { return visit(k, id, std::nullopt); }
 };
 
 TEST_F(Mark1Experiments, InitShowsTheDrawnColoursAndSilencesEveryTam) {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "fake_tam_port.hpp"
+#include "experiment_fixture.hpp"
 #include "tsswarm/experiment/mark1_experiment.hpp"
 #include "tsswarm/experiment/mark2_experiment.hpp"
 #include "tsswarm/experiment/task_draw.hpp"
@@ -17,46 +17,15 @@
 namespace tsswarm::experiment {
 namespace {
 
+using testing::ExperimentFixture;
 using testing::FakeTamPort;
 
-class Mark2Experiments : public ::testing::Test {
+class Mark2Experiments : public ExperimentFixture<Mark2Experiment> {
  protected:
-  void start(int m, std::uint64_t seed = 1, SequencingParams p = {}) {
-    exp_ = std::make_unique<Mark2Experiment>(port, p);
-    exp_->init(seed, m);
-  }
-  Mark2Experiment& exp() { return *exp_; }
-  int hidden(int i) const { return exp_->record().hidden_tams[static_cast<std::size_t>(i)]; }
-
   // Robot `id`, which has done `cnt` tasks of its attempt (as it believes),
-  // drives into TAM k at time t_, answers HELLO with its ID and WORKING with
-  // its count byte, stays for the task duration and leaves; returns the
+  // performs the task of TAM k, telling the TAM its count byte; returns the
   // verdict it heard.
-  std::optional<std::uint8_t> perform(int k, std::uint8_t id, int cnt) {
-    exp().on_robot_entered(k, t_);
-    exp().step(t_);
-    EXPECT_EQ(port.now(k), TAM_ROBOT_HELLO);
-    t_ += 0.2;
-    exp().on_byte(k, id, t_);
-    exp().step(t_);
-    EXPECT_EQ(port.now(k), TAM_ROBOT_WORKING);
-    t_ += 0.1;
-    exp().on_byte(k, id, t_);  // the ID repeated once more before the robot heard WORKING
-    exp().step(t_);
-    t_ += 0.1;
-    exp().on_byte(k, tam_robot_count_byte(id, static_cast<std::uint8_t>(cnt)), t_);
-    exp().step(t_);
-    EXPECT_EQ(port.now(k), TAM_ROBOT_WORKING);
-    t_ += exp().params().task_duration_s;
-    exp().step(t_);
-    const auto verdict = port.now(k);
-    t_ += 0.5;
-    exp().on_robot_left(k, t_);
-    exp().step(t_);
-    EXPECT_EQ(port.now(k), std::nullopt);
-    t_ += 1.0;
-    return verdict;
-  }
+  std::optional<std::uint8_t> perform(int k, std::uint8_t id, int cnt) { return visit(k, id, cnt); }
   // Performs `tams` as one attempt (counts 0, 1, ...); returns the verdicts.
   std::vector<std::uint8_t> attempt(const std::vector<int>& tams, std::uint8_t id) {
     std::vector<std::uint8_t> v;
@@ -68,10 +37,6 @@ class Mark2Experiments : public ::testing::Test {
     v.push_back(last);
     return v;
   }
-
-  FakeTamPort port;
-  std::unique_ptr<Mark2Experiment> exp_;
-  double t_ = 1.0;
 };
 
 TEST_F(Mark2Experiments, DrawsTheSameSecretsAsMarkIForTheSameSeed) {
