@@ -5,6 +5,7 @@ add_library(tsswarm_controller
   src/mark1_controller.cpp
   src/mark1_perception.cpp
   src/mark1_runner.cpp
+  src/mark1_tail_sweep.cpp
   src/mark2_guardian.cpp
   src/mark1_message.cpp
   src/mark2_search.cpp

@@ -12,7 +12,6 @@ constexpr double kNtfMemoryS = 20.0;     // one G_NTF / SEQ_NTF per runner and v
 constexpr double kEchoS = 1.0;           // a guardian echoes an INH this long
 constexpr double kCloseTimeoutS = 10.0;   // a handover the guardian does not take is dropped
 constexpr double kDegToRad = mark1::kPi / 180.0;
-constexpr double kSweepMinProgressRad = 0.05; // a move phase that turns the branch less than this (0.75 cm at 15 cm) made no headway
 }  // namespace
 
 // Links and tails keep out of the space in front of a TAM, so that they never
@@ -59,7 +58,8 @@ const Heard* Mark1Controller::State::predecessor() const {
     for (const auto& h : per.heard)
       if (h.from == Sender::guardian && h.msg.brn == brn && (!best || h.range_cm < best->range_cm))
         best = &h;
-    return best;
+    if (best) return best;
+    // None in range: a branch longer than 31 links numbers on from 1 again.
   }
   return find_member(brn, mark1::prev_link_no(link_no));
 }
@@ -209,6 +209,20 @@ void Mark1Controller::State::guardian_step() {
 
 // ---------------------------------------------------------------- link
 
+// An established link's own neighbour `h` that the RAB hears but the camera
+// has not placed (`seen`) for p.link_reach_unseen_s: a gap wider than the
+// camera's 33.5 cm, which the chain's own gap closing cannot see. A unit
+// pull along the RAB bearing (its range is too noisy to use); zero otherwise.
+V2 Mark1Controller::State::reach_unseen(const Heard* h, const mark1::Seen* seen, double& unseen_since) const {
+  if (p.link_reach_unseen_s <= 0 || !h || seen) {
+    unseen_since = -1;
+    return {};
+  }
+  if (unseen_since < 0) unseen_since = now;
+  if (now - unseen_since < p.link_reach_unseen_s) return {};
+  return V2::polar(1.0, h->bearing_rad);
+}
+
 void Mark1Controller::State::link_step() {
   stop();
   if (mk2) update_relay();
@@ -238,6 +252,7 @@ void Mark1Controller::State::link_step() {
   }
   // Better still: its own two neighbours, identified by BRN and LNK_NO over
   // the RAB and located by the camera, when both are matched this step.
+  V2 reach;  // towards own neighbours heard but out of the camera's sight
   {
     const Heard* hp = predecessor();
     const Heard* hs = successor();
@@ -248,6 +263,10 @@ void Mark1Controller::State::link_step() {
       const Heard* h = &per.heard[static_cast<std::size_t>(r.heard)];
       if (h == hp) sp = &r;
       if (h == hs) ss = &r;
+    }
+    if (est) {
+      reach = reach + reach_unseen(hp, sp, pred_unseen_since);
+      reach = reach + reach_unseen(hs, ss, succ_unseen_since);
     }
     if (sp && ss) {
       a = sp;
@@ -260,9 +279,12 @@ void Mark1Controller::State::link_step() {
       b = nullptr;
     }
   }
-  if (!a) return;
+  V2 v = reach;
+  if (!a) {
+    if (v.norm() > 1e-9) move_vector(v + tam_clearance(), p.link_speed_cm_s);
+    return;
+  }
   const double target = p.link_spacing_cm, tol = p.link_spacing_tolerance_cm;
-  V2 v;
   // Distance adjustment (Fig 3.7): along the neighbour farthest from the
   // target spacing, towards it if too far, away if too close. Our addition:
   // when both neighbours are outside the tolerance on the same side (the
@@ -285,7 +307,13 @@ void Mark1Controller::State::link_step() {
   // Alignment: towards the circular mean of the two bearings.
   if (b && !est) {
     const double dev_from_straight = mark1::kPi - std::abs(mark1::wrap_pi(a->angle_rad - b->angle_rad));
-    if (dev_from_straight > p.link_alignment_tolerance_deg * kDegToRad) {
+    // Beyond the tolerance the link aligns; with link_alignment_stop_deg it
+    // goes on until it is that straight (hysteresis), so that a bend made by
+    // the sweeping tail travels down the branch instead of settling as an arc.
+    if (dev_from_straight > p.link_alignment_tolerance_deg * kDegToRad) aligning = true;
+    if (dev_from_straight <= std::min(p.link_alignment_stop_deg, p.link_alignment_tolerance_deg) * kDegToRad)
+      aligning = false;
+    if (aligning) {
       const double sx = std::cos(a->angle_rad) + std::cos(b->angle_rad);
       const double sy = std::sin(a->angle_rad) + std::sin(b->angle_rad);
       if (std::abs(sx) > 1e-9 || std::abs(sy) > 1e-9) v = v + V2::polar(1.0, std::atan2(sy, sx));
@@ -309,8 +337,7 @@ void Mark1Controller::State::tail_step() {
   // other than our own branch's origin): close the branch on it.
   if (!closing) {
     for (const auto& h : per.heard)
-      if (h.from == Sender::guardian && (mk2 ? (!h.msg.est && h.msg.brn != brn) : !h.msg.chain) && h.seen &&
-          h.range_cm < p.guardian_detect_cm) {
+      if (unreached_guardian(h) && h.seen && h.range_cm < p.guardian_detect_cm) {
         closing = true;
         closing_guardian = h.msg.id;
         mode_since = now;
@@ -392,36 +419,7 @@ void Mark1Controller::State::tail_step() {
       v = pred->pos * ((err > 0 ? 1.0 : -1.0) / std::max(pred->distance_cm, 1.0));
     }
   }
-  // Nobody joins: the branch is stuck on a wall; sweep anticlockwise, with
-  // pauses for the links to align. With tail_sweep_reverse, a sweep that
-  // makes no headway round its predecessor for two move phases in a row
-  // (stuck in a corner, against a TAM or another branch) reverses; progress
-  // is the turn of the direction predecessor -> tail in the odometry frame.
-  bool moving = false;
-  if (pred && in_place && now - last_join_t > p.tail_join_timeout_s && tres_id < 0) {
-    const double period = p.tail_sweep_move_s + p.tail_sweep_pause_s;
-    const double sweep_at = period > 0 ? std::fmod(now - sweep_phase_t, period) : 0.0;
-    const double around = mark1::wrap_pi(odo_heading + pred->angle_rad + mark1::kPi);
-    if (sweep_at < p.tail_sweep_move_s) {
-      const V2 u = pred->pos * (-1.0 / std::max(pred->distance_cm, 1.0));  // predecessor -> tail
-      v = mark1::rot90_ccw(u) * sweep_sign;
-      moving = true;
-      if (!sweep_tracking) {
-        sweep_tracking = true;
-        sweep_start_around = around;
-      }
-    } else if (sweep_tracking) {  // the first pause step: how far did it get?
-      sweep_tracking = false;
-      const double progress = mark1::wrap_pi(around - sweep_start_around) * sweep_sign;
-      sweep_stalls = progress < kSweepMinProgressRad ? sweep_stalls + 1 : 0;
-      if (p.tail_sweep_reverse && sweep_stalls >= 2) {
-        sweep_sign = -sweep_sign;
-        sweep_stalls = 0;
-      }
-    }
-  } else {
-    sweep_tracking = false;
-  }
+  const bool moving = tail_motion(pred, in_place, v);
   if (tail_protocol(m, dir, in_place && !moving)) {
     role = Role::link;
     tres_id = -1;
@@ -431,7 +429,8 @@ void Mark1Controller::State::tail_step() {
   }
   const V2 away = tam_clearance();
   if (away.norm() > 0) v = away;
-  if (v.norm() > 1e-9) move_vector(v, moving ? p.tail_sweep_speed_cm_s : p.link_speed_cm_s);
+  if (away.norm() > 0 && probing) tail_probe_blocked();  // the booth's clearance counts as blocked
+  if (v.norm() > 1e-9) move_vector(v, moving ? tail_sweep_speed() : p.link_speed_cm_s);
   if (tres_id >= 0) stop();
   out_all = m;
 }

@@ -256,9 +256,11 @@ void Mark1Controller::State::acknowledge_step() {
   stop();
   // The old tail is our predecessor: done when it speaks as a link (or, for
   // the first link of a branch, when its guardian stops acting as tail).
+  // LNK_NO counts modulo 31: after link 31 comes link 1 again, whose
+  // predecessor is that link, not the guardian (tail_link_no tells which).
   for (const auto& h : per.heard) {
     const bool old_tail_now_link =
-        join_link_no == 1 ? (h.from == Sender::guardian && h.msg.chain && h.msg.brn == join_brn && !h.msg.tail)
+        tail_link_no == 0 ? (h.from == Sender::guardian && h.msg.chain && h.msg.brn == join_brn && !h.msg.tail)
                           : (h.from == Sender::link && h.msg.brn == join_brn &&
                              h.msg.link_no == mark1::prev_link_no(join_link_no));
     if (old_tail_now_link && h.range_cm < 45.0) {
@@ -270,6 +272,7 @@ void Mark1Controller::State::acknowledge_step() {
       tres_id = -1;
       closing = false;
       sweep_phase_t = now;
+      probing = sweeping = false;
       out_all = chain_message();
       return;
     }

@@ -103,6 +103,8 @@ struct Mark1Controller::State {
   std::uint8_t brn = 0;
   std::uint8_t link_no = 0;
   bool est = false;       // link frozen
+  bool aligning = false;  // link: correcting its alignment (p.link_alignment_stop_deg)
+  double pred_unseen_since = -1, succ_unseen_since = -1;  // link: own neighbour heard, not seen, since (s)
   double last_join_t = 0; // tail: last time a runner joined (or tail since)
   int tres_id = -1;       // tail: runner (or guardian) the T_RES is for
   double tres_until = 0;
@@ -113,6 +115,10 @@ struct Mark1Controller::State {
   bool sweep_tracking = false;   // tail: inside a move phase of the sweep
   double sweep_start_around = 0; // tail: direction predecessor -> tail at its start, rad (odometry)
   int sweep_stalls = 0;          // tail: move phases in a row without headway
+  bool probing = false;          // tail: driving out to feel for a wall (p.tail_probe_cm)
+  double probe_until = 0;        // tail: end of the outward drive, s
+  bool sweeping = false;         // tail: a probe met an obstacle; sweep ...
+  double sweeping_since = 0;     // ... since then, s
   double last_dir = mark1::kPi;  // tail: bearing of the T_DIR sector
 
   // ---- Mark II (docs/controller-mark2.md)
@@ -191,6 +197,12 @@ struct Mark1Controller::State {
 
   // chain helpers
   const mark1::Heard* find_member(std::uint8_t brn, std::uint8_t link_no) const;
+  bool another_branch_ahead(V2 sweep) const;
+  V2 reach_unseen(const mark1::Heard* h, const mark1::Seen* seen, double& unseen_since) const;
+  bool unreached_guardian(const mark1::Heard& h) const;
+  bool tail_motion(const mark1::Seen* pred, bool in_place, V2& v);
+  void tail_probe_blocked();
+  double tail_sweep_speed() const;
   const mark1::Heard* predecessor() const;
   const mark1::Heard* successor() const;
   bool tail_protocol(mark1::Message& m, double dir_bearing, bool offer);

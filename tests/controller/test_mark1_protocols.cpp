@@ -9,63 +9,12 @@
 #include <cmath>
 #include <optional>
 
-#include "fake_devices.hpp"
-#include "tsswarm/controller/mark1_controller.hpp"
-#include "tsswarm/controller/mark1_message.hpp"
+#include "mark1_rig.hpp"
 #include "tsswarm/protocol/tam_robot.h"
 
-namespace m1 = tsswarm::controller::mark1;
-using tsswarm::controller::Mark1Controller;
-using tsswarm::controller::Role;
-using tsswarm::controller::RunnerMode;
-using tsswarm::hal::Blob;
-using tsswarm::hal::Colour;
-using tsswarm::hal::RabPacket;
-using tsswarm::testing::FakeRobot;
+using namespace tsswarm::testing::mark1_rig;  // NOLINT(google-build-using-namespace): the rig of every test here
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-struct Rig {
-  Rig() = default;
-  explicit Rig(const tsswarm::controller::Mark1Params& p) : c(r.devices(), p) {}
-  FakeRobot r{42, 7};
-  Mark1Controller c{r.devices()};
-
-  void step() {
-    c.step();
-    ++r.clock.n;
-  }
-  // One step with these inputs (cleared afterwards).
-  void step_with(std::vector<RabPacket> rab, std::vector<Blob> blobs, std::vector<std::uint8_t> tam = {}) {
-    r.rab_rx.pk = std::move(rab);
-    r.camera.b = std::move(blobs);
-    r.tam.in = std::move(tam);
-    step();
-    r.rab_rx.pk.clear();
-    r.camera.b.clear();
-    r.tam.in.clear();
-  }
-  // What the robot sends on emitter e now.
-  std::optional<m1::Message> sent(int e = 0) const {
-    if (!(r.rab_tx.mask & (1u << e))) return std::nullopt;
-    return m1::decode(r.rab_tx.data[static_cast<std::size_t>(e)]);
-  }
-};
-
-RabPacket packet(const m1::Message& m, double range_cm, double bearing) { return {m1::encode(m), range_cm, bearing}; }
-
-m1::Message g_adv(std::uint8_t id, int cnd, bool conf, Colour task, bool chain = true) {
-  m1::Message m;
-  m.id = id;
-  m.gua = true;
-  m.cnd_cnt = static_cast<std::uint8_t>(cnd);
-  m.conf = conf;
-  m.colour = m1::colour_code(task);
-  m.chain = chain;
-  return m;
-}
 
 // Drives an unattended-task episode: the runner sees a TAM LED ahead, enters,
 // hears HELLO, gets `right`, turns round and drives out. Returns the steps it
@@ -114,6 +63,12 @@ TEST(Mark1Params, RejectsOutOfRangeValues) {
   EXPECT_THROW(Mark1Controller(r.devices(), p), std::invalid_argument);
   p = {};
   p.inhibition_leave_probability = 1.5;
+  EXPECT_THROW(Mark1Controller(r.devices(), p), std::invalid_argument);
+  p = {};
+  p.tail_probe_cm = -1;
+  EXPECT_THROW(Mark1Controller(r.devices(), p), std::invalid_argument);
+  p = {};
+  p.link_alignment_stop_deg = -2;
   EXPECT_THROW(Mark1Controller(r.devices(), p), std::invalid_argument);
 }
 
@@ -261,34 +216,6 @@ TEST(Mark1Tail, ResponseExpiresWithoutAck) {
   EXPECT_EQ(g.sent(0)->id, 42);
 }
 
-namespace {
-
-// A runner joins the branch of a guardian-tail (id 5, BRN 0) as its first link.
-void join_as_tail(Rig& g) {
-  m1::Message tdir = g_adv(5, 0, true, Colour::red);
-  tdir.tail = true;
-  tdir.dir_feed = true;
-  const Blob guardian{Colour::cyan, 15.0, kPi};
-  g.step_with({packet(tdir, 15, kPi)}, {guardian});
-  ASSERT_EQ(g.c.runner_mode(), RunnerMode::request);
-  ASSERT_TRUE(g.sent(0)->req_res);
-  EXPECT_EQ(g.sent(0)->id, 42);
-  m1::Message tres = tdir;
-  tres.dir_feed = false;
-  tres.req_res = true;
-  tres.id = 42;
-  g.step_with({packet(tres, 15, kPi)}, {guardian});
-  ASSERT_EQ(g.c.runner_mode(), RunnerMode::acknowledge);
-  EXPECT_TRUE(g.sent(0)->tail);  // T_ACK
-  EXPECT_EQ(g.c.role(), Role::runner);  // not a tail before the old one steps down
-  m1::Message plain = g_adv(5, 0, true, Colour::red);
-  g.step_with({packet(plain, 15, kPi)}, {guardian});
-  ASSERT_EQ(g.c.role(), Role::tail);
-  EXPECT_EQ(g.c.link_number(), 1);
-  EXPECT_EQ(g.c.branch(), 0);
-}
-
-}  // namespace
 
 TEST(Mark1Tail, RunnerJoinsThroughTheTProtocol) {
   Rig g;
@@ -328,24 +255,6 @@ TEST(Mark1Runner, FarTdirIsIgnored) {
   EXPECT_EQ(g.c.runner_mode(), RunnerMode::explore);
 }
 
-namespace {
-
-// Makes a link: joins as tail, then the next tail (LNK_NO 2) appears.
-void make_link(Rig& g) {
-  join_as_tail(g);
-  m1::Message next;
-  next.id = 50;
-  next.tail = true;
-  next.brn = 0;
-  next.link_no = 2;
-  g.step_with({packet(next, 15, 0)}, {{Colour::cyan, 15.0, kPi}, {Colour::magenta, 15.0, 0.0}});
-  ASSERT_EQ(g.c.role(), Role::link);
-}
-
-double forward(const Rig& g) { return 0.5 * (g.r.wheels.s.left_cm_s + g.r.wheels.s.right_cm_s); }
-double turning(const Rig& g) { return g.r.wheels.s.right_cm_s - g.r.wheels.s.left_cm_s; }
-
-}  // namespace
 
 TEST(Mark1Link, HoldsStillInsideTheTolerances) {
   Rig g;
@@ -519,60 +428,3 @@ TEST(Mark1Runner, SendsGntfAfterPerforming) {
   EXPECT_FALSE(m->inh || m->req_res || m->tail);
 }
 
-namespace {
-
-// The tail (link 1 of branch 0) sweeping: no join for tail_join_timeout_s.
-// World frame: the tail at the origin, first heading along +x, its
-// predecessor (the guardian) fixed at (0, -15 cm). The tail is wedged: it
-// turns on the spot as commanded but cannot move, so the guardian's bearing
-// turns against the robot's own rotation. step() returns where the commanded
-// motion points round the guardian: +1 anticlockwise (world direction pi:
-// the guardian -> tail direction is +pi/2), -1 clockwise, 0 paused or only
-// turning on the spot.
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
-struct WedgedTail {
-  Rig& g;
-  double heading = 0;  // rad, world, integrated from the commanded wheels
-  int step() {
-    g.step_with({}, {{Colour::cyan, 15.0, wrap(-kPi / 2 - heading)}});
-    const auto w = g.r.wheels.s;
-    heading += (w.right_cm_s - w.left_cm_s) / tsswarm::hal::kAxleLengthCm * 0.1;
-    const double fwd = 0.5 * (w.left_cm_s + w.right_cm_s);
-    if (fwd == 0.0) return 0;
-    const double dir = fwd > 0 ? heading : heading + kPi;
-    return std::cos(dir - kPi) > 0 ? 1 : -1;
-  }
-};
-
-}  // namespace
-
-// Thesis §3.5, proposed fix 3: a sweep that makes no headway reverses.
-TEST(Mark1Tail, SweepWithoutHeadwayReverses) {
-  for (const bool reverse : {true, false}) {
-    SCOPED_TRACE(reverse ? "tail_sweep_reverse" : "thesis: always anticlockwise");
-    tsswarm::controller::Mark1Params params;
-    params.tail_sweep_reverse = reverse;
-    Rig g(params);
-    join_as_tail(g);
-    ASSERT_EQ(g.c.role(), Role::tail);
-    WedgedTail t{g};
-    int ccw = 0, cw = 0, first_cw = -1;
-    for (int i = 0; i < 600; ++i) {
-      const int d = t.step();
-      if (d == 1) ++ccw;
-      if (d == -1) {
-        ++cw;
-        if (first_cw < 0) first_cw = i;
-      }
-    }
-    ASSERT_GT(ccw, 0) << "the tail never swept anticlockwise";
-    if (reverse) {
-      EXPECT_GT(cw, 0) << "the sweep kept pushing without headway";
-      // Not before two whole stalled move phases after the join timeout.
-      EXPECT_GT(first_cw, 150 + 40);
-    } else {
-      EXPECT_EQ(cw, 0);
-    }
-  }
-}
