@@ -25,18 +25,22 @@ using tsswarm::hal::RabPacket;
 
 inline constexpr double kPi = 3.14159265358979323846;
 
+// Mark II controllers (p.variant) speak the Mark II message layout.
 struct Rig {
   Rig() = default;
-  explicit Rig(const tsswarm::controller::Mark1Params& p) : c(r.devices(), p) {}
+  explicit Rig(const tsswarm::controller::Mark1Params& p)
+      : c(r.devices(), p),
+        layout(p.variant == tsswarm::controller::Variant::mark2 ? m1::Layout::mark2 : m1::Layout::mark1) {}
   FakeRobot r{42, 7};
   Mark1Controller c{r.devices()};
+  m1::Layout layout = m1::Layout::mark1;
 
   void step() {
     c.step();
     ++r.clock.n;
   }
   // One step with these inputs (cleared afterwards).
-  void step_with(std::vector<RabPacket> rab, std::vector<Blob> blobs, std::vector<std::uint8_t> tam = {}) {
+  void step_with(std::vector<RabPacket> rab, std::vector<Blob> blobs = {}, std::vector<std::uint8_t> tam = {}) {
     r.rab_rx.pk = std::move(rab);
     r.camera.b = std::move(blobs);
     r.tam.in = std::move(tam);
@@ -45,10 +49,13 @@ struct Rig {
     r.camera.b.clear();
     r.tam.in.clear();
   }
+  void idle(int steps) {
+    for (int i = 0; i < steps; ++i) step_with({});
+  }
   // What the robot sends on emitter e now.
   std::optional<m1::Message> sent(int e = 0) const {
     if (!(r.rab_tx.mask & (1u << e))) return std::nullopt;
-    return m1::decode(r.rab_tx.data[static_cast<std::size_t>(e)]);
+    return m1::decode(r.rab_tx.data[static_cast<std::size_t>(e)], layout);
   }
 };
 

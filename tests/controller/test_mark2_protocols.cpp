@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fake_devices.hpp"
+#include "mark1_rig.hpp"
 #include "tsswarm/controller/mark1_controller.hpp"
 #include "tsswarm/controller/mark1_message.hpp"
 #include "tsswarm/controller/mark1_params.hpp"
@@ -48,32 +49,9 @@ Mark1Params mark2_params(int m = 3) {
   return p;
 }
 
-struct Rig {
-  explicit Rig(int m = 3) : c(r.devices(), mark2_params(m)) {}
-  FakeRobot r{kId, 7};
-  Mark1Controller c;
-
-  void step() {
-    c.step();
-    ++r.clock.n;
-  }
-  void step_with(std::vector<RabPacket> rab, std::vector<Blob> blobs = {}, std::vector<std::uint8_t> tam = {}) {
-    r.rab_rx.pk = std::move(rab);
-    r.camera.b = std::move(blobs);
-    r.tam.in = std::move(tam);
-    step();
-    r.rab_rx.pk.clear();
-    r.camera.b.clear();
-    r.tam.in.clear();
-  }
-  void idle(int steps) {
-    for (int i = 0; i < steps; ++i) step_with({});
-  }
-  // What the robot sends on emitter e now (Mark II layout).
-  std::optional<m1::Message> sent(int e) const {
-    if (!(r.rab_tx.mask & (1u << e))) return std::nullopt;
-    return m1::decode(r.rab_tx.data[static_cast<std::size_t>(e)], m1::Layout::mark2);
-  }
+// The Mark I rig (mark1_rig.hpp) with a Mark II controller.
+struct Rig : tsswarm::testing::mark1_rig::Rig {
+  explicit Rig(int m = 3) : tsswarm::testing::mark1_rig::Rig(mark2_params(m)) {}
   // A guardian's broadcast away from its T_DIR emitter (its left-hand side:
   // its own branch starts on the right).
   std::optional<m1::Message> broadcast() const { return sent(tsswarm::hal::rab_emitter_for_bearing(kPi / 2)); }
