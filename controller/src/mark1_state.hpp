@@ -197,7 +197,6 @@ struct Mark1Controller::State {
 
   // chain helpers
   const mark1::Heard* find_member(std::uint8_t brn, std::uint8_t link_no) const;
-  bool another_branch_ahead(V2 sweep) const;
   V2 reach_unseen(const mark1::Heard* h, const mark1::Seen* seen, double& unseen_since) const;
   bool unreached_guardian(const mark1::Heard& h) const;
   bool tail_motion(const mark1::Seen* pred, bool in_place, V2& v);

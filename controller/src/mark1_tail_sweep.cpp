@@ -10,21 +10,8 @@
 namespace tsswarm::controller {
 
 namespace {
-constexpr double kDegToRad = mark1::kPi / 180.0;
 constexpr double kSweepMinProgressRad = 0.05;  // a move phase that turns the branch less than this (0.75 cm at 15 cm) made no headway
 }  // namespace
-
-// Thesis §3.5, fix 3: a member of another branch that the camera places
-// closer than p.tail_sweep_reverse_near_cm, on the side the tail is sweeping
-// towards (`sweep`, body frame). Sweeping on would fold this branch into it.
-bool Mark1Controller::State::another_branch_ahead(V2 sweep) const {
-  if (p.tail_sweep_reverse_near_cm <= 0) return false;
-  for (const auto& h : per.heard)
-    if ((h.from == Sender::link || h.from == Sender::tail) && h.msg.brn != brn && h.seen &&
-        h.range_cm < p.tail_sweep_reverse_near_cm && dot(h.pos, sweep) > 0)
-      return true;
-  return false;
-}
 
 // A guardian this branch may close on: not yet in the chain (Mark II: that no
 // branch has reached yet, other than our own branch's origin).
@@ -44,15 +31,7 @@ void Mark1Controller::State::tail_probe_blocked() {
 
 // Speed of the tail's own search motion this step, cm/s.
 double Mark1Controller::State::tail_sweep_speed() const {
-  if (probing) return p.link_speed_cm_s;
-  double speed = p.tail_sweep_speed_cm_s;
-  if (p.tail_sweep_max_turn_deg_s > 0) {
-    // The branch pivots round its guardian at about link_no spacings: a
-    // short one would otherwise swing away from the wall in a few seconds.
-    const double radius_cm = std::max(1, static_cast<int>(link_no)) * p.link_spacing_cm;
-    speed = std::min(speed, p.tail_sweep_max_turn_deg_s * kDegToRad * radius_cm);
-  }
-  return speed;
+  return probing ? p.link_speed_cm_s : p.tail_sweep_speed_cm_s;
 }
 
 // The tail's search motion, given its predecessor as the camera sees it and
@@ -116,10 +95,6 @@ bool Mark1Controller::State::tail_motion(const mark1::Seen* pred, bool in_place,
   const double around = mark1::wrap_pi(odo_heading + pred->angle_rad + mark1::kPi);
   if (sweep_at < p.tail_sweep_move_s) {
     v = mark1::rot90_ccw(out) * sweep_sign;
-    if (another_branch_ahead(v)) {
-      sweep_sign = -sweep_sign;
-      v = v * -1.0;
-    }
     if (!sweep_tracking) {
       sweep_tracking = true;
       sweep_start_around = around;

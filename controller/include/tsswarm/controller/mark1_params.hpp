@@ -42,13 +42,11 @@ struct Mark1Params {
   double tail_sweep_speed_cm_s = 3.0;  // sweep motion speed
   double tail_sweep_move_s = 2.0;      // sweep: move for ...
   double tail_sweep_pause_s = 2.0;     // ... then pause for ...
-  double tail_sweep_max_turn_deg_s = 0.0;  // a short branch pivots round its guardian no faster than this, deg/s while moving (0 = no limit)
   double tail_probe_cm = 0.0;          // after the timeout, drive this far out along the branch; sweep only if blocked (0 = always sweep, the thesis)
   double tail_probe_every_s = 20.0;    // a sweeping tail probes again after this long
   bool tail_probe_unless_guardian = true;  // a tail that hears a guardian it may close on sweeps without probing
   int max_branch_links = 0;            // a branch stops recruiting at this many links (0 = no limit)
   bool tail_sweep_reverse = false;     // a sweep that makes no headway reverses (thesis §3.5, fix 3)
-  double tail_sweep_reverse_near_cm = 0.0;  // a sweep about to run into another branch this close reverses (thesis §3.5, fix 3; 0 = off)
   double t_res_timeout_s = 2.0;        // a runner's T_REQ without T_RES expires
   double guardian_detect_cm = 30.0;    // a tail that sees a guardian this close closes the branch
 
