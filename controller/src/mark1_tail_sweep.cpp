@@ -51,11 +51,13 @@ bool Mark1Controller::State::tail_motion(const mark1::Seen* pred, bool in_place,
   // proximity sensors. Open space: back to its place, wait for runners.
   // Except when it hears a guardian it could close on: that one is within
   // the RAB's range, and sweeping may well bring the tail to it.
-  bool guardian_heard = false;
-  for (const auto& h : per.heard) guardian_heard = guardian_heard || unreached_guardian(h);
-  const bool probe = p.tail_probe_cm > 0 && !(p.tail_probe_unless_guardian && guardian_heard);
-  if (!probe) probing = false;
-  if (probe) {
+  const bool probe = p.tail_probe_cm > 0 &&
+                     !(p.tail_probe_unless_guardian &&
+                       std::any_of(per.heard.begin(), per.heard.end(),
+                                   [&](const mark1::Heard& h) { return unreached_guardian(h); }));
+  if (!probe) {
+    probing = false;
+  } else {
     if (probing) {
       if (dot(proximity_vector(), out) > p.avoid_threshold) {
         tail_probe_blocked();
@@ -74,7 +76,7 @@ bool Mark1Controller::State::tail_motion(const mark1::Seen* pred, bool in_place,
       sweep_tracking = false;
       if (in_place && timed_out) {
         probing = true;
-        probe_until = now + p.tail_probe_cm / std::max(p.link_speed_cm_s, 0.1);
+        probe_until = now + p.tail_probe_cm / p.link_speed_cm_s;  // link_speed_cm_s > 0 (validated)
         v = out;
       }
       return probing;
