@@ -12,6 +12,7 @@ constexpr double kNtfMemoryS = 20.0;     // one G_NTF / SEQ_NTF per runner and v
 constexpr double kEchoS = 1.0;           // a guardian echoes an INH this long
 constexpr double kCloseTimeoutS = 10.0;   // a handover the guardian does not take is dropped
 constexpr double kDegToRad = mark1::kPi / 180.0;
+constexpr double kBalancedCm = 1.0;       // a link this near halfway between its two neighbours stops correcting its spacing
 }  // namespace
 
 // Links and tails keep out of the space in front of a TAM, so that they never
@@ -209,18 +210,50 @@ void Mark1Controller::State::guardian_step() {
 
 // ---------------------------------------------------------------- link
 
-// An established link's own neighbour `h` that the RAB hears but the camera
-// has not placed (`seen`) for p.link_reach_unseen_s: a gap wider than the
-// camera's 33.5 cm, which the chain's own gap closing cannot see. A unit
-// pull along the RAB bearing (its range is too noisy to use); zero otherwise.
-V2 Mark1Controller::State::reach_unseen(const Heard* h, const mark1::Seen* seen, double& unseen_since) const {
-  if (p.link_reach_unseen_s <= 0 || !h || seen) {
+// A chain member's own neighbour `h` that the RAB hears while the camera has
+// had no chain member in sight in its direction for `after_s` (0 = off): a
+// gap wider than the camera's 33.5 cm. A unit vector along the RAB bearing
+// (its range is too noisy to use); zero otherwise. The clock runs from the
+// last step the camera had it in sight, so that a neighbour heard only now
+// and then (the RAB board keeps 10 messages a step, and a crowd of runners
+// fills them) still counts.
+//  - p.link_reach_unseen_s, an established link, either neighbour: the gap
+//    closing of Fig 3.7 cannot see such a gap, and runners turn back there.
+//  - p.link_keep_predecessor_s, a link or tail of a branch under
+//    construction, its predecessor only, followed before anything else: the
+//    branch has torn (a sweep dragging a bent branch, runners pushing).
+//    Without it the torn-off end, which sees only its own side, drifts off
+//    with the tail and may still close on the next guardian: a chain
+//    reported complete that runners cannot follow.
+V2 Mark1Controller::State::toward_unseen(const Heard* h, double& unseen_since, double after_s) const {
+  if (after_s <= 0 || in_sight(h)) {
     unseen_since = -1;
     return {};
   }
   if (unseen_since < 0) unseen_since = now;
-  if (now - unseen_since < p.link_reach_unseen_s) return {};
+  if (!h || now - unseen_since < after_s) return {};
   return V2::polar(1.0, h->bearing_rad);
+}
+
+// Whether the camera sees a chain member where the RAB places `h`: matched
+// with it, or any chain colour within the matching window of its bearing. In
+// a straight branch the members behind one another share a bearing, and the
+// one-to-one matching may give this one's blob to another's message, and a
+// link would walk into a neighbour that is right there.
+bool Mark1Controller::State::in_sight(const Heard* h) const {
+  if (!h) return false;
+  if (seen_of(h)) return true;
+  for (const auto& r : per.robots)
+    if (per.is_chain_colour(r.colour) && std::abs(mark1::wrap_pi(r.angle_rad - h->bearing_rad)) <= mark1::kMatchRad)
+      return true;
+  return false;
+}
+
+const mark1::Seen* Mark1Controller::State::seen_of(const Heard* h) const {
+  if (!h) return nullptr;
+  for (const auto& r : per.robots)
+    if (r.heard >= 0 && &per.heard[static_cast<std::size_t>(r.heard)] == h) return &r;
+  return nullptr;
 }
 
 void Mark1Controller::State::link_step() {
@@ -256,17 +289,14 @@ void Mark1Controller::State::link_step() {
   {
     const Heard* hp = predecessor();
     const Heard* hs = successor();
-    const mark1::Seen* sp = nullptr;
-    const mark1::Seen* ss = nullptr;
-    for (const auto& r : per.robots) {
-      if (r.heard < 0) continue;
-      const Heard* h = &per.heard[static_cast<std::size_t>(r.heard)];
-      if (h == hp) sp = &r;
-      if (h == hs) ss = &r;
-    }
+    const mark1::Seen* sp = seen_of(hp);
+    const mark1::Seen* ss = seen_of(hs);
     if (est) {
-      reach = reach + reach_unseen(hp, sp, pred_unseen_since);
-      reach = reach + reach_unseen(hs, ss, succ_unseen_since);
+      reach = reach + toward_unseen(hp, pred_unseen_since, p.link_reach_unseen_s);
+      reach = reach + toward_unseen(hs, succ_unseen_since, p.link_reach_unseen_s);
+    } else if (const V2 back = toward_unseen(hp, pred_lost_since, p.link_keep_predecessor_s); back.norm() > 1e-9) {
+      move_vector(back + tam_clearance(), p.link_speed_cm_s);
+      return;
     }
     if (sp && ss) {
       a = sp;
@@ -291,19 +321,33 @@ void Mark1Controller::State::link_step() {
   // chain is compressed or stretched here), both pulls are added, so that a
   // compressed stretch of chain relaxes instead of shuttling between its two
   // neighbours.
-  const auto pull = [&](const mark1::Seen* n) {
+  const auto pull = [&](const mark1::Seen* n, double band) {
     const double e = n->distance_cm - target;
-    if (std::abs(e) <= tol || (est && e < 0)) return V2{};
+    if (std::abs(e) <= band || (est && e < 0)) return V2{};
     return n->pos * ((e > 0 ? 1.0 : -1.0) / std::max(n->distance_cm, 1.0));
   };
   const mark1::Seen* far = a;
   if (b && std::abs(b->distance_cm - target) > std::abs(a->distance_cm - target)) far = b;
-  v = v + pull(far);
-  if (b) {
-    const mark1::Seen* other = far == a ? b : a;
-    const double e_far = far->distance_cm - target, e_other = other->distance_cm - target;
-    if (std::abs(e_other) > tol && (e_far > 0) == (e_other > 0)) v = v + pull(other);
+  const mark1::Seen* other = b ? (far == a ? b : a) : nullptr;
+  const double e_far = far->distance_cm - target;
+  const double e_other = other ? other->distance_cm - target : 0.0;
+  const bool same_side = other && (e_far > 0) == (e_other > 0);
+  // With p.link_spacing_stop_cm below the tolerance, a link of a branch under
+  // construction that finds a neighbour too close goes on correcting until
+  // the neighbour farthest from the target is that close to it, or until it
+  // stands halfway between two neighbours that are both too close (or both
+  // too far): only they can make room. Without it alignment moves, which
+  // straighten a bend and so shorten the gaps, leave every gap at the bottom
+  // of the tolerance, 10 cm, and a branch takes half as many robots again.
+  double band = tol;
+  if (!est && p.link_spacing_stop_cm < tol) {
+    if (e_far < -tol) spacing = true;  // compressed; a stretched gap (the tolerance's far edge) is left to the thesis's rule
+    if (std::abs(e_far) <= p.link_spacing_stop_cm || (same_side && std::abs(e_far - e_other) < kBalancedCm))
+      spacing = false;
+    if (spacing) band = p.link_spacing_stop_cm;
   }
+  v = v + pull(far, band);
+  if (other && std::abs(e_other) > tol && same_side) v = v + pull(other, tol);
   // Alignment: towards the circular mean of the two bearings.
   if (b && !est) {
     const double dev_from_straight = mark1::kPi - std::abs(mark1::wrap_pi(a->angle_rad - b->angle_rad));
@@ -410,7 +454,17 @@ void Mark1Controller::State::tail_step() {
   double dir = last_dir;  // without a predecessor: where it was
   bool in_place = true;
   V2 v;
-  if (pred) {
+  // Its own predecessor lost from sight (p.link_keep_predecessor_s): back to
+  // it, no offers and no search until the branch is whole again.
+  V2 back;
+  if (p.link_keep_predecessor_s > 0) {
+    back = toward_unseen(predecessor(), pred_lost_since, p.link_keep_predecessor_s);
+  }
+  const bool lost = back.norm() > 1e-9;
+  if (lost) {
+    in_place = false;
+    v = back;
+  } else if (pred) {
     dir = mark1::wrap_pi(pred->angle_rad + mark1::kPi);
     last_dir = dir;
     const double err = pred->distance_cm - p.link_spacing_cm;
@@ -419,7 +473,7 @@ void Mark1Controller::State::tail_step() {
       v = pred->pos * ((err > 0 ? 1.0 : -1.0) / std::max(pred->distance_cm, 1.0));
     }
   }
-  const bool moving = tail_motion(pred, in_place, v);
+  const bool moving = tail_motion(lost ? nullptr : pred, in_place, v);
   if (tail_protocol(m, dir, in_place && !moving)) {
     role = Role::link;
     tres_id = -1;

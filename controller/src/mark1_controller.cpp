@@ -61,6 +61,7 @@ void validate(const Mark1Params& p) {
   for (double v : {p.link_spacing_tolerance_cm, p.link_alignment_tolerance_deg, p.tail_join_timeout_s,
                    p.tail_sweep_move_s, p.tail_sweep_pause_s, p.t_res_timeout_s, p.g_ntf_s, p.inhibition_timeout_s,
                    p.follow_gain, p.avoid_threshold, p.link_alignment_stop_deg, p.link_reach_unseen_s,
+                   p.link_keep_predecessor_s, p.link_spacing_stop_cm,
                    p.tail_probe_cm, p.tail_probe_every_s})
     require(v >= 0, "tolerances, gains and times must be >= 0");
 }

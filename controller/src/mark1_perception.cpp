@@ -9,9 +9,6 @@ namespace {
 // LEDs of one robot are within 3.5 cm of each other (3 LEDs on a 2 cm
 // circle); blobs of the same colour closer than this are one robot.
 constexpr double kClusterCm = 4.5;
-// A RAB sender and a camera robot are the same robot if their bearings agree
-// this well (RAB bearing noise is ~0.1 rad).
-constexpr double kMatchRad = 0.45;
 
 hal::Colour role_colour(Sender s) {
   switch (s) {

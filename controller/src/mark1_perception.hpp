@@ -15,6 +15,9 @@
 namespace tsswarm::controller::mark1 {
 
 inline constexpr double kPi = 3.14159265358979323846;
+// A RAB sender and a camera robot are the same robot if their bearings agree
+// this well (RAB bearing noise is ~0.1 rad).
+inline constexpr double kMatchRad = 0.45;
 
 struct V2 {
   double x = 0, y = 0;

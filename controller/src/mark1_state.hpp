@@ -104,7 +104,9 @@ struct Mark1Controller::State {
   std::uint8_t link_no = 0;
   bool est = false;       // link frozen
   bool aligning = false;  // link: correcting its alignment (p.link_alignment_stop_deg)
+  bool spacing = false;   // link: correcting its spacing (p.link_spacing_stop_cm)
   double pred_unseen_since = -1, succ_unseen_since = -1;  // link: own neighbour heard, not seen, since (s)
+  double pred_lost_since = -1;  // link / tail of a branch under construction: own predecessor not seen since (s)
   double last_join_t = 0; // tail: last time a runner joined (or tail since)
   int tres_id = -1;       // tail: runner (or guardian) the T_RES is for
   double tres_until = 0;
@@ -197,7 +199,9 @@ struct Mark1Controller::State {
 
   // chain helpers
   const mark1::Heard* find_member(std::uint8_t brn, std::uint8_t link_no) const;
-  V2 reach_unseen(const mark1::Heard* h, const mark1::Seen* seen, double& unseen_since) const;
+  V2 toward_unseen(const mark1::Heard* h, double& unseen_since, double after_s) const;
+  const mark1::Seen* seen_of(const mark1::Heard* h) const;  // the camera robot matched with h, if any
+  bool in_sight(const mark1::Heard* h) const;
   bool unreached_guardian(const mark1::Heard& h) const;
   bool tail_motion(const mark1::Seen* pred, bool in_place, V2& v);
   void tail_probe_blocked();

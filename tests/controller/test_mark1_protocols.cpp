@@ -70,6 +70,9 @@ TEST(Mark1Params, RejectsOutOfRangeValues) {
   p = {};
   p.link_alignment_stop_deg = -2;
   EXPECT_THROW(Mark1Controller(r.devices(), p), std::invalid_argument);
+  p = {};
+  p.link_keep_predecessor_s = -1;
+  EXPECT_THROW(Mark1Controller(r.devices(), p), std::invalid_argument);
 }
 
 TEST(Mark1Runner, StartsAsASilentUnlitRunner) {

@@ -1,7 +1,8 @@
 // The tail's search for the next guardian (controller/src/mark1_tail_sweep.cpp)
-// and the link's alignment hysteresis, driven with scripted sensor input: the
+// and the link's motion options, driven with scripted sensor input: the
 // thesis's sweep, the stalled-sweep reversal, the probe that tells a wall from
-// open space, and link numbers past 31.
+// open space, link numbers past 31, the alignment and spacing hysteresis, and
+// the moves towards a neighbour heard but out of the camera's sight.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -258,6 +259,112 @@ TEST(Mark1Link, ReachesAHeardButUnseenNeighbour) {
       EXPECT_EQ(left_after, 18);
     } else {
       EXPECT_EQ(left_after, 0);
+    }
+  }
+}
+
+// link_keep_predecessor_s: a link of a branch under construction whose own
+// predecessor the RAB hears but the camera does not place (the branch has
+// torn) turns back towards it along the RAB bearing after that long, even
+// though the successor it does see is at the right spacing; off, it stays.
+TEST(Mark1Link, GoesBackToAHeardButUnseenPredecessor) {
+  for (const double after_s : {0.0, 2.0}) {
+    SCOPED_TRACE(after_s);
+    tsswarm::controller::Mark1Params p;
+    p.link_keep_predecessor_s = after_s;
+    Rig g(p);
+    make_link(g);  // link 1 of branch 0 behind guardian 5
+    m1::Message tail;  // link 2, the tail, 15 cm ahead and seen
+    tail.id = 50;
+    tail.tail = true;
+    tail.brn = 0;
+    tail.link_no = 2;
+    m1::Message guardian = g_adv(5, 0, true, Colour::red);  // 50 cm to the left, not seen
+    const std::vector<RabPacket> heard{packet(tail, 15, 0.0), packet(guardian, 50, kPi / 2)};
+    const std::vector<Blob> seen{{Colour::magenta, 15.0, 0.0}};
+    int moved_before = 0, left_after = 0;
+    for (int i = 0; i < 40; ++i) {
+      g.step_with(heard, seen);
+      ASSERT_FALSE(g.c.established());
+      const bool moving = std::abs(turning(g)) > 1e-6 || std::abs(forward(g)) > 1e-6;
+      if (i < 18 && moving) ++moved_before;
+      if (i >= 22 && turning(g) > 1e-6) ++left_after;
+    }
+    EXPECT_EQ(moved_before, 0);
+    EXPECT_EQ(left_after, after_s > 0 ? 18 : 0);
+    // Seen again: the ordinary link rules apply at once (the tail in place: still).
+    g.step_with({packet(tail, 15, 0.0), packet(guardian, 15, kPi)},
+                {{Colour::magenta, 15.0, 0.0}, {Colour::cyan, 15.0, kPi}});
+    EXPECT_EQ(turning(g), 0.0);
+    EXPECT_EQ(forward(g), 0.0);
+  }
+}
+
+// The same for the tail: it goes back to its predecessor and offers no T_DIR
+// meanwhile, so that no runner extends a torn-off piece of branch.
+TEST(Mark1Tail, GoesBackToAHeardButUnseenPredecessorAndOffersNothing) {
+  for (const double after_s : {0.0, 2.0}) {
+    SCOPED_TRACE(after_s);
+    tsswarm::controller::Mark1Params p;
+    p.link_keep_predecessor_s = after_s;
+    Rig g(p);
+    join_as_tail(g);  // link 1 of branch 0 behind guardian 5
+    const m1::Message guardian = g_adv(5, 0, true, Colour::red);
+    const auto offers_t_dir = [&] {
+      for (int e = 0; e < 12; ++e)
+        if (const auto m = g.sent(e); m && m->tail && m->dir_feed) return true;
+      return false;
+    };
+    int left_after = 0, offers_after = 0;
+    for (int i = 0; i < 40; ++i) {
+      g.step_with({packet(guardian, 50, kPi / 2)});
+      ASSERT_EQ(g.c.role(), Role::tail);
+      if (i >= 22) {
+        if (turning(g) > 1e-6) ++left_after;
+        if (offers_t_dir()) ++offers_after;
+      }
+    }
+    EXPECT_EQ(left_after, after_s > 0 ? 18 : 0);
+    EXPECT_EQ(offers_after, after_s > 0 ? 0 : 18);
+  }
+}
+
+// link_spacing_stop_cm: a link of a branch under construction that finds a
+// neighbour too close goes on correcting until it is that close to the
+// target, or halfway between two neighbours that are both too close;
+// without it (stop = the tolerance) it stops at the tolerance's edge.
+TEST(Mark1Link, SpacingHysteresisGoesOnToTheTargetOrHalfway) {
+  for (const double stop_cm : {5.0, 1.5}) {
+    SCOPED_TRACE(stop_cm);
+    tsswarm::controller::Mark1Params p;
+    p.link_spacing_stop_cm = stop_cm;
+    Rig g(p);
+    make_link(g);  // link 1 of branch 0: guardian 5 behind, tail (link 2) ahead
+    m1::Message tail;
+    tail.id = 50;
+    tail.tail = true;
+    tail.brn = 0;
+    tail.link_no = 2;
+    const m1::Message guardian = g_adv(5, 0, true, Colour::red);
+    const auto at = [&](double pred_cm, double succ_cm) {
+      g.step_with({packet(guardian, pred_cm, kPi), packet(tail, succ_cm, 0.0)},
+                  {{Colour::cyan, pred_cm, kPi}, {Colour::magenta, succ_cm, 0.0}});
+      EXPECT_TRUE(g.c.role() == Role::link && !g.c.established());
+      return forward(g);
+    };
+    EXPECT_GT(at(9.0, 15.0), 0.0);  // too close to the guardian: away from it, towards the tail
+    if (stop_cm < 5.0) {
+      EXPECT_GT(at(11.0, 14.0), 0.0);   // inside the tolerance, but not yet within 1.5 cm
+      EXPECT_EQ(at(12.5, 12.0), 0.0);   // halfway between two close neighbours: done
+      EXPECT_EQ(at(12.0, 15.0), 0.0);   // and it stays done inside the tolerance
+      EXPECT_GT(at(9.0, 15.0), 0.0);    // out of it again: corrects again ...
+      EXPECT_GT(at(13.0, 17.0), 0.0);   // ... on past the tolerance's edge ...
+      EXPECT_EQ(at(14.0, 16.0), 0.0);   // ... until within 1.5 cm of 15
+      EXPECT_LT(at(22.0, 15.0), 0.0);   // too far from the guardian: back towards it (the thesis's rule) ...
+      EXPECT_EQ(at(19.0, 15.0), 0.0);   // ... which only a compressed gap carries on past the tolerance's edge
+    } else {
+      EXPECT_EQ(at(11.0, 14.0), 0.0);  // inside the tolerance: nothing to correct
+      EXPECT_EQ(at(12.5, 12.0), 0.0);
     }
   }
 }
