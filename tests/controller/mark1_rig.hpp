@@ -72,6 +72,17 @@ inline m1::Message g_adv(std::uint8_t id, int cnd, bool conf, Colour task, bool 
   return m;
 }
 
+// What a member of branch 0 sends: a link, or with `tail` the branch's tail.
+inline m1::Message chain_member(std::uint8_t id, std::uint8_t link_no, bool tail, bool est = false) {
+  m1::Message m;
+  m.id = id;
+  m.brn = 0;
+  m.link_no = link_no;
+  m.tail = tail;
+  m.est = est;
+  return m;
+}
+
 // A runner joins the branch of a guardian-tail (id 5, BRN 0) as its first link.
 inline void join_as_tail(Rig& g) {
   m1::Message tdir = g_adv(5, 0, true, Colour::red);

@@ -238,11 +238,7 @@ TEST(Mark1Link, ReachesAHeardButUnseenNeighbour) {
     p.link_reach_unseen_s = after_s;
     Rig g(p);
     make_link(g);  // link 1 of branch 0 behind guardian 5
-    m1::Message next;  // link 2, established, 50 cm to the left, not seen
-    next.id = 50;
-    next.brn = 0;
-    next.link_no = 2;
-    next.est = true;
+    const m1::Message next = chain_member(50, 2, false, true);  // link 2, established, 50 cm to the left, not seen
     m1::Message guardian = g_adv(5, 0, true, Colour::red);
     const std::vector<RabPacket> heard{packet(next, 50, kPi / 2), packet(guardian, 15, kPi)};
     const std::vector<Blob> seen{{Colour::cyan, 15.0, kPi}};
@@ -274,11 +270,7 @@ TEST(Mark1Link, GoesBackToAHeardButUnseenPredecessor) {
     p.link_keep_predecessor_s = after_s;
     Rig g(p);
     make_link(g);  // link 1 of branch 0 behind guardian 5
-    m1::Message tail;  // link 2, the tail, 15 cm ahead and seen
-    tail.id = 50;
-    tail.tail = true;
-    tail.brn = 0;
-    tail.link_no = 2;
+    const m1::Message tail = chain_member(50, 2, true);  // link 2, the tail, 15 cm ahead and seen
     m1::Message guardian = g_adv(5, 0, true, Colour::red);  // 50 cm to the left, not seen
     const std::vector<RabPacket> heard{packet(tail, 15, 0.0), packet(guardian, 50, kPi / 2)};
     const std::vector<Blob> seen{{Colour::magenta, 15.0, 0.0}};
@@ -340,11 +332,7 @@ TEST(Mark1Link, SpacingHysteresisGoesOnToTheTargetOrHalfway) {
     p.link_spacing_stop_cm = stop_cm;
     Rig g(p);
     make_link(g);  // link 1 of branch 0: guardian 5 behind, tail (link 2) ahead
-    m1::Message tail;
-    tail.id = 50;
-    tail.tail = true;
-    tail.brn = 0;
-    tail.link_no = 2;
+    const m1::Message tail = chain_member(50, 2, true);
     const m1::Message guardian = g_adv(5, 0, true, Colour::red);
     const auto at = [&](double pred_cm, double succ_cm) {
       g.step_with({packet(guardian, pred_cm, kPi), packet(tail, succ_cm, 0.0)},
