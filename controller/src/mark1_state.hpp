@@ -105,8 +105,8 @@ struct Mark1Controller::State {
   bool est = false;       // link frozen
   bool aligning = false;  // link: correcting its alignment (p.link_alignment_stop_deg)
   bool spacing = false;   // link: correcting its spacing (p.link_spacing_stop_cm)
-  double pred_unseen_since = -1, succ_unseen_since = -1;  // link: own neighbour heard, not seen, since (s)
-  double pred_lost_since = -1;  // link / tail of a branch under construction: own predecessor not seen since (s)
+  double pred_unseen_since = -1, succ_unseen_since = -1;  // established link: own neighbour out of sight since (s)
+  double pred_lost_since = -1;  // link / tail of a branch under construction: own predecessor out of sight since (s)
   double last_join_t = 0; // tail: last time a runner joined (or tail since)
   int tres_id = -1;       // tail: runner (or guardian) the T_RES is for
   double tres_until = 0;

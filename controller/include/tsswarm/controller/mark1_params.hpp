@@ -28,14 +28,14 @@ struct Mark1Params {
   // Link (Fig 3.7)
   double link_spacing_cm = 15.0;           // target spacing between chain members
   double link_spacing_tolerance_cm = 5.0;  // no distance correction within +-
-  double link_spacing_stop_cm = 5.0;       // once correcting, a link of a branch under construction goes on until within +- this (<= the tolerance)
+  double link_spacing_stop_cm = 5.0;       // a link of a branch under construction with a neighbour nearer than the tolerance corrects until within +- this (<= the tolerance)
   double link_alignment_tolerance_deg = 10.0;  // no alignment correction within +-
   double link_alignment_stop_deg = 10.0;  // once correcting, a link aligns until within +- this (<= the tolerance)
   double link_speed_cm_s = 3.0;            // speed of link corrections
   bool link_close_gaps_when_established = true;  // thesis: false (links freeze)
   bool link_gaps_own_neighbours_only = false;    // an established link closes gaps only towards its identified neighbours
   double link_reach_unseen_s = 0.0;  // an established link moves towards its own neighbour heard but not seen for this long (0 = off)
-  double link_keep_predecessor_s = 0.0;  // a link or tail of a branch under construction goes back to its own predecessor heard but not seen for this long (0 = off)
+  double link_keep_predecessor_s = 0.0;  // a link or tail of a branch under construction goes back to its own predecessor heard but out of the camera's sight for this long (0 = off)
   double chain_tam_clearance_cm = 22.0;    // links and tails keep this far from a TAM's LED
 
   // Tail (Fig 3.9, 3.10)
